@@ -10,6 +10,7 @@ add_library(porebed SHARED
   src/closure_api.cpp
   src/bed_api.cpp
   src/rem_api.cpp
+  src/ptm_api.cpp
 )
 add_library(porebed::porebed ALIAS porebed)
 target_include_directories(porebed

@@ -7,6 +7,8 @@ add_executable(porebed_cli
   fit_command.cpp
   closure_command.cpp
   bed_command.cpp
+  progress.cpp
+  tortuosity_command.cpp
 )
 set_target_properties(porebed_cli PROPERTIES OUTPUT_NAME porebed
                       INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")

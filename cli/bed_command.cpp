@@ -1,6 +1,5 @@
 #include "bed_command.h"
 
-#include <unistd.h>
 
 #include <cstdio>
 #include <iostream>
@@ -10,18 +9,15 @@
 #include <vector>
 
 #include "capi_call.h"
+#include "progress.h"
 #include "units.h"
 
 namespace pb::cli {
 namespace {
 
-struct BedDeleter {
-  void operator()(pb_bed* b) const { pb_bed_destroy(b); }
-};
 struct OptionsDeleter {
   void operator()(pb_rem_options* o) const { pb_rem_options_destroy(o); }
 };
-using BedPtr = std::unique_ptr<pb_bed, BedDeleter>;
 
 struct GenerateOptions {
   long long n = 10000;
@@ -34,20 +30,6 @@ struct GenerateOptions {
   std::vector<std::string> sets;  // key=value
   bool json = false, quiet = false;
 };
-
-// Progress on stderr: a self-overwriting line on a terminal, a plain line per 10 % otherwise.
-int32_t show_progress(void* user, double fraction, const char* stage) {
-  auto* last = static_cast<int*>(user);
-  const int percent = static_cast<int>(fraction * 100);
-  if (isatty(STDERR_FILENO)) {
-    std::fprintf(stderr, "\r  %-11s %3d %%", stage, percent);
-    std::fflush(stderr);
-  } else if (percent / 10 > *last / 10) {
-    std::fprintf(stderr, "  %s %d %%\n", stage, percent);
-  }
-  *last = percent;
-  return 0;
-}
 
 void generate(const GenerateOptions& o) {
   pb_psd* raw_psd = nullptr;
@@ -72,7 +54,7 @@ void generate(const GenerateOptions& o) {
   int last = -1;
   const pb_status status = pb_rem_run(bed.get(), o.porosity, options.get(), o.quiet ? nullptr : show_progress,
                                       &last, PB_REM_REPORT_COUNT, report.data());
-  if (!o.quiet && isatty(STDERR_FILENO)) std::fprintf(stderr, "\n");
+  if (!o.quiet) end_progress();
   const std::string message = status == PB_OK ? "" : pb_last_error();
   if (status == PB_OK) {
     if (!o.out.empty()) check(pb_bed_write_csv(bed.get(), o.out.c_str()));

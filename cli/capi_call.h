@@ -1,5 +1,5 @@
 // Small C++ helpers for the CLI over the C API: a status check that throws with the library's
-// own message, and an owning pointer for pb_psd.
+// own message, and owning pointers for handles.
 #pragma once
 
 #include <memory>
@@ -18,5 +18,10 @@ struct PsdDeleter {
   void operator()(pb_psd* psd) const { pb_psd_destroy(psd); }
 };
 using PsdPtr = std::unique_ptr<pb_psd, PsdDeleter>;
+
+struct BedDeleter {
+  void operator()(pb_bed* bed) const { pb_bed_destroy(bed); }
+};
+using BedPtr = std::unique_ptr<pb_bed, BedDeleter>;
 
 }  // namespace pb::cli

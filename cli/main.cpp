@@ -9,6 +9,7 @@
 #include "direct_command.h"
 #include "fit_command.h"
 #include "porebed/porebed.h"
+#include "tortuosity_command.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"porebed: particle size distribution -> packed-bed parameters for CFD"};
@@ -18,6 +19,7 @@ int main(int argc, char** argv) {
   pb::cli::add_fit_command(app);
   pb::cli::add_closure_command(app);
   pb::cli::add_bed_command(app);
+  pb::cli::add_tortuosity_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -29,6 +29,13 @@ add_library(porebed_core STATIC
   rem/cell_grid.cpp
   rem/initial_cloud.cpp
   rem/rem_engine.cpp
+  ptm/ptm_options.cpp
+  ptm/sphere_kd_tree.cpp
+  ptm/ptm_bed.cpp
+  ptm/triangle_geometry.cpp
+  ptm/path_tracker.cpp
+  ptm/tortuosity_grid.cpp
+  ptm/tortuosity_files.cpp
 )
 target_include_directories(porebed_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_options(porebed_core PRIVATE -Wall -Wextra -Wpedantic)

@@ -145,6 +145,14 @@ module porebed
   integer(c_int32_t), parameter, public :: PB_CORRELATION_CONFIRMATION = 7
   integer(c_int32_t), parameter, public :: PB_BED_PERIODIC_X = 1
   integer(c_int32_t), parameter, public :: PB_BED_PERIODIC_Y = 2
+  integer(c_int32_t), parameter, public :: PB_PATH_OK = 0
+  integer(c_int32_t), parameter, public :: PB_PATH_START_FAILURE = 1
+  integer(c_int32_t), parameter, public :: PB_PATH_NO_CANDIDATE = 2
+  integer(c_int32_t), parameter, public :: PB_PATH_DEGENERATE = 3
+  integer(c_int32_t), parameter, public :: PB_PATH_STEP_GUARD = 4
+  integer(c_int32_t), parameter, public :: PB_AXIS_X = 0
+  integer(c_int32_t), parameter, public :: PB_AXIS_Y = 1
+  integer(c_int32_t), parameter, public :: PB_AXIS_Z = 2
   integer(c_int32_t), parameter, public :: PB_DIRECT_N_PARTICLES = 1
   integer(c_int32_t), parameter, public :: PB_DIRECT_VS = 2
   integer(c_int32_t), parameter, public :: PB_DIRECT_VP = 3
@@ -226,6 +234,29 @@ module porebed
   integer(c_int32_t), parameter, public :: PB_REM_THREADS = 16
   integer(c_int32_t), parameter, public :: PB_REM_CONVERGED = 17
   integer(c_int32_t), parameter, public :: PB_REM_REPORT_COUNT = 17
+  integer(c_int32_t), parameter, public :: PB_PTM_TAU_MEAN = 1
+  integer(c_int32_t), parameter, public :: PB_PTM_TAU_SD = 2
+  integer(c_int32_t), parameter, public :: PB_PTM_TAU_MIN = 3
+  integer(c_int32_t), parameter, public :: PB_PTM_TAU_MAX = 4
+  integer(c_int32_t), parameter, public :: PB_PTM_TAU_MEDIAN = 5
+  integer(c_int32_t), parameter, public :: PB_PTM_TAU_FACTOR = 6
+  integer(c_int32_t), parameter, public :: PB_PTM_TAU_CORE_MEAN = 7
+  integer(c_int32_t), parameter, public :: PB_PTM_TAU_CORE_SD = 8
+  integer(c_int32_t), parameter, public :: PB_PTM_PATHS = 9
+  integer(c_int32_t), parameter, public :: PB_PTM_PATHS_OK = 10
+  integer(c_int32_t), parameter, public :: PB_PTM_PATHS_FAILED = 11
+  integer(c_int32_t), parameter, public :: PB_PTM_FAILED_START = 12
+  integer(c_int32_t), parameter, public :: PB_PTM_FAILED_NO_CANDIDATE = 13
+  integer(c_int32_t), parameter, public :: PB_PTM_FAILED_DEGENERATE = 14
+  integer(c_int32_t), parameter, public :: PB_PTM_FAILED_STEP_GUARD = 15
+  integer(c_int32_t), parameter, public :: PB_PTM_DISTINCT_PATHS = 16
+  integer(c_int32_t), parameter, public :: PB_PTM_LENGTH_MEAN = 17
+  integer(c_int32_t), parameter, public :: PB_PTM_DEPTH = 18
+  integer(c_int32_t), parameter, public :: PB_PTM_Z_BOTTOM = 19
+  integer(c_int32_t), parameter, public :: PB_PTM_Z_TOP = 20
+  integer(c_int32_t), parameter, public :: PB_PTM_STEPS_MEAN = 21
+  integer(c_int32_t), parameter, public :: PB_PTM_THREADS = 22
+  integer(c_int32_t), parameter, public :: PB_PTM_SUMMARY_COUNT = 22
 ! END GENERATED: constants
 
   !> Handle of a particle size distribution (C `pb_psd*`). Unset when `ptr` is `c_null_ptr`.

@@ -26,3 +26,15 @@ struct pb_bed_s {
 struct pb_rem_options_s {
   pb::rem::RemOptions options;
 };
+
+#include "ptm/ptm_options.h"
+#include "ptm/tortuosity_grid.h"
+
+struct pb_ptm_options_s {
+  pb::ptm::PtmOptions options;
+};
+
+struct pb_ptm_result_s {
+  explicit pb_ptm_result_s(pb::ptm::GridResult r) : result(std::move(r)) {}
+  const pb::ptm::GridResult result;
+};

@@ -12,12 +12,12 @@
 #include "bed/bed.h"
 #include "rem/rem_options.h"
 #include "rem/rem_report.h"
+#include "util/progress.h"
 
 namespace pb::rem {
 
-// Called now and then with the fraction done (0..1) and the stage ("growth", "relaxation");
-// returning true cancels the run (pb::Error Cancelled), leaving the bed as it was then.
-using Progress = std::function<bool(double fraction, const char* stage)>;
+// Stages reported: "growth", "relaxation". Cancelling leaves the bed as it was then.
+using pb::Progress;
 
 // Grows a bed of spheres with the requested radii `base_radii` in `bed.box` to the target
 // porosity. On return bed.x/y/z/r hold the packing. Throws pb::Error NotConverged (with the

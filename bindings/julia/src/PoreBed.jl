@@ -136,6 +136,14 @@ const PB_CORRELATION_PARAMETER_NAME = Int32(6)
 const PB_CORRELATION_CONFIRMATION = Int32(7)
 const PB_BED_PERIODIC_X = Int32(1)
 const PB_BED_PERIODIC_Y = Int32(2)
+const PB_PATH_OK = Int32(0)
+const PB_PATH_START_FAILURE = Int32(1)
+const PB_PATH_NO_CANDIDATE = Int32(2)
+const PB_PATH_DEGENERATE = Int32(3)
+const PB_PATH_STEP_GUARD = Int32(4)
+const PB_AXIS_X = Int32(0)
+const PB_AXIS_Y = Int32(1)
+const PB_AXIS_Z = Int32(2)
 # Keys of pb_direct_properties() in output order (C index + 1).
 const DIRECT_KEYS = (:n_particles, :Vs, :Vp, :V, :lc, :porosity, :packing, :void_ratio, :Sp, :S0_kozeny, :S0_carman, :d32, :d_mean, :d_sd,)
 const PB_DIRECT_COUNT = 14
@@ -151,6 +159,9 @@ const PB_BED_COUNT = 18
 # Keys of pb_rem_run() in output order (C index + 1).
 const REM_REPORT_KEYS = (:steps, :growth_steps, :relax_steps, :neighbor_rebuilds, :porosity, :radius_scale, :overlap_mean, :overlap_max, :wall_penetration_max, :rms_speed, :unbalanced_force, :coordination, :friction_angle, :seconds, :timestep, :threads, :converged,)
 const PB_REM_REPORT_COUNT = 17
+# Keys of pb_tortuosity_grid() in output order (C index + 1).
+const PTM_SUMMARY_KEYS = (:tau_mean, :tau_sd, :tau_min, :tau_max, :tau_median, :tau_factor, :tau_core_mean, :tau_core_sd, :paths, :paths_ok, :paths_failed, :failed_start, :failed_no_candidate, :failed_degenerate, :failed_step_guard, :distinct_paths, :length_mean, :depth, :z_bottom, :z_top, :steps_mean, :threads,)
+const PB_PTM_SUMMARY_COUNT = 22
 # END GENERATED: constants
 
 @doc """

@@ -146,6 +146,22 @@ typedef enum pb_bed_flag {
   PB_BED_PERIODIC_Y = 2, /**< the container is periodic along y */
 } pb_bed_flag;
 
+/** pb_path_status values (capi/lists/constants.txt). */
+typedef enum pb_path_status {
+  PB_PATH_OK = 0, /**< the path reached the top plane */
+  PB_PATH_START_FAILURE = 1, /**< no non-degenerate first triangle among the nearest start_candidates particles */
+  PB_PATH_NO_CANDIDATE = 2, /**< no particle above the triangle, farther than close_distance from the top */
+  PB_PATH_DEGENERATE = 3, /**< a step produced a (nearly) collinear triangle */
+  PB_PATH_STEP_GUARD = 4, /**< the chosen step was longer than step_guard largest diameters, away from the top */
+} pb_path_status;
+
+/** pb_ptm_axis values (capi/lists/constants.txt). */
+typedef enum pb_ptm_axis {
+  PB_AXIS_X = 0, /**< paths along x */
+  PB_AXIS_Y = 1, /**< paths along y */
+  PB_AXIS_Z = 2, /**< paths along z (the default; the paper's direction) */
+} pb_ptm_axis;
+
 /** Indices into the pb_direct_properties() output array (capi/lists/direct_properties.txt). */
 typedef enum pb_direct_property {
   PB_DIRECT_N_PARTICLES = 0, /**< [1] total number of particles (sum of bin counts, may be below the requested N) */
@@ -251,6 +267,34 @@ typedef enum pb_rem_report_value {
 } pb_rem_report_value;
 /** Number of values pb_rem_run() writes. */
 #define PB_REM_REPORT_COUNT 17
+
+/** Indices into the pb_tortuosity_grid() output array (capi/lists/ptm_summary.txt). */
+typedef enum pb_ptm_summary_value {
+  PB_PTM_TAU_MEAN = 0, /**< [1] mean geometric tortuosity tau = L_p / L_0 over the grid */
+  PB_PTM_TAU_SD = 1, /**< [1] sample standard deviation of tau over the grid */
+  PB_PTM_TAU_MIN = 2, /**< [1] smallest tau */
+  PB_PTM_TAU_MAX = 3, /**< [1] largest tau */
+  PB_PTM_TAU_MEDIAN = 4, /**< [1] median tau */
+  PB_PTM_TAU_FACTOR = 5, /**< [1] tortuosity factor tau_f = tau_mean^2 (paper Table 1, no. 5) */
+  PB_PTM_TAU_CORE_MEAN = 6, /**< [1] mean tau of the core: the paths between z_b + f L_0 and z_t - f L_0 (f = core_fraction), away from the wall layers */
+  PB_PTM_TAU_CORE_SD = 7, /**< [1] sample standard deviation of the core tau */
+  PB_PTM_PATHS = 8, /**< [1] start points nx * ny */
+  PB_PTM_PATHS_OK = 9, /**< [1] start points whose path reached the top */
+  PB_PTM_PATHS_FAILED = 10, /**< [1] start points whose path failed (the four counts below) */
+  PB_PTM_FAILED_START = 11, /**< [1] failures PB_PATH_START_FAILURE */
+  PB_PTM_FAILED_NO_CANDIDATE = 12, /**< [1] failures PB_PATH_NO_CANDIDATE */
+  PB_PTM_FAILED_DEGENERATE = 13, /**< [1] failures PB_PATH_DEGENERATE */
+  PB_PTM_FAILED_STEP_GUARD = 14, /**< [1] failures PB_PATH_STEP_GUARD */
+  PB_PTM_DISTINCT_PATHS = 15, /**< [1] distinct ok paths: start points on the same first triangle share one path */
+  PB_PTM_LENGTH_MEAN = 16, /**< [m] mean path length L_p of ok paths */
+  PB_PTM_DEPTH = 17, /**< [m] bed depth L_0 = z_t - z_b along the axis */
+  PB_PTM_Z_BOTTOM = 18, /**< [m] bottom plane z_b = min(z - r) along the axis */
+  PB_PTM_Z_TOP = 19, /**< [m] top plane z_t = max(z + r) along the axis */
+  PB_PTM_STEPS_MEAN = 20, /**< [1] mean number of tetrahedral steps of ok paths */
+  PB_PTM_THREADS = 21, /**< [1] threads used */
+} pb_ptm_summary_value;
+/** Number of values pb_tortuosity_grid() writes. */
+#define PB_PTM_SUMMARY_COUNT 22
 /* END GENERATED: lists */
 
 /* ------------------------------------------------------------------------------------------ */
@@ -837,6 +881,169 @@ PB_API pb_status pb_rem_run(pb_bed* bed, double porosity, const pb_rem_options* 
 PB_API int32_t pb_rem_report_count(void);
 /** Key of a report value, e.g. "porosity"; NULL if out of range. */
 PB_API const char* pb_rem_report_key(int32_t index);
+
+/**@}*/
+
+/* ------------------------------------------------------------------------------------------ */
+/** @name Geometric tortuosity: Path Tracking Method, Regular Grid Method (DESIGN.md section 7) */
+/* ------------------------------------------------------------------------------------------ */
+/**@{*/
+
+/**
+ * Options of pb_tortuosity_grid(), set by key; every key has a documented default, and the
+ * defaults are rule set "S0" (docs/ptm.md). A pb_ptm_options may be shared read-only by threads.
+ */
+typedef struct pb_ptm_options_s pb_ptm_options;
+
+/** New options with every default (rule set S0, paths along z, 100 x 100 is the caller's grid). */
+PB_API pb_status pb_ptm_options_create(pb_ptm_options** out);
+
+/** Destroy options. NULL is accepted. */
+PB_API void pb_ptm_options_destroy(pb_ptm_options* options);
+
+/**
+ * Set one option. Keys (units; default):
+ * - "axis": a ::pb_ptm_axis (2 = z).
+ * - "margin" [m]: start points keep this far from the lateral faces of the bed's bounding box (0).
+ * - "vertical_start": 1 = a path starts on the bottom plane below its first gravity centre and
+ *   L_0 is the bed depth; 0 = it starts at the gravity centre, L_0 measured from there (1).
+ * - "particle_choice": start particles and the real location are the nearest by 0 = centre
+ *   distance, 1 = surface distance |c - p| - r (0).
+ * - "ideal_location": 0 = apex of the regular tetrahedron on the triangle, 1 = centre of a sphere
+ *   of the bed's mean radius touching all three (0).
+ * - "end_rule": 0 = a path ends when no candidate is left; 1 = also as soon as the ideal location
+ *   plus "end_reach" mean radii (0) is at or above the top plane (0).
+ * - "close_distance" [largest diameters]: a path that has no candidate, or whose step would be
+ *   too long, closes vertically to the top plane when it is this close to it (2).
+ * - "step_guard" [largest diameters]: longer steps fail the path; a safety net, as steps inside
+ *   packed beds stay below about 2 (4).
+ * - "degenerate_tolerance": triangle quality 4 sqrt(3) area / sum of squared edges below which a
+ *   triangle is degenerate (1e-3).
+ * - "start_candidates": nearest particles tried for a first triangle (16).
+ * - "core_fraction" f: tau_core measures the paths between z_b + f L_0 and z_t - f L_0 (0.1).
+ * - "polylines": 1 keeps every path's points for pb_ptm_result_get_polyline() and
+ *   pb_ptm_result_write_paths_vtk() (0).
+ * - "threads": 0 = OpenMP's count (0).
+ * An unknown key or a value out of range gives a status naming the key and its range.
+ */
+PB_API pb_status pb_ptm_options_set(pb_ptm_options* options, const char* key, double value);
+
+/** Read one option. */
+PB_API pb_status pb_ptm_options_get(const pb_ptm_options* options, const char* key, double* value);
+
+/**
+ * Set the rule options ("vertical_start", "particle_choice", "ideal_location") to a named rule
+ * set: "S0" (default: centres only), "S2" (no vertical start segment), "S4" (surface distance),
+ * "V3" (ideal location touching the three spheres). Other options are left alone.
+ */
+PB_API pb_status pb_ptm_options_set_variant(pb_ptm_options* options, const char* variant);
+
+/** Name of the rule set the options follow ("S0", ... or "custom"); static string. */
+PB_API const char* pb_ptm_options_variant(const pb_ptm_options* options);
+
+/** Number of option keys; pb_ptm_option_key() lists them. */
+PB_API int32_t pb_ptm_option_count(void);
+/** Key of option @p index (0..count-1), NULL otherwise. */
+PB_API const char* pb_ptm_option_key(int32_t index);
+/** Number of named rule sets; pb_ptm_variant_name() lists them. */
+PB_API int32_t pb_ptm_variant_count(void);
+/** Name of rule set @p index (0..count-1), e.g. "S0"; NULL otherwise. */
+PB_API const char* pb_ptm_variant_name(int32_t index);
+
+/** Everything a tortuosity grid computed: per start point records, paths, files. */
+typedef struct pb_ptm_result_s pb_ptm_result;
+
+/**
+ * Geometric tortuosity of a bed by the Path Tracking Method on a regular grid (paper sections
+ * 2.2.3, 3.5): nx x ny cell-centred start points on the bottom plane z_b = min(z - r), inside the
+ * lateral extent of the sphere surfaces (less "margin"), one path from each up to the top plane
+ * z_t = max(z + r), tau = L_p / L_0. The bed needs at least 4 spheres with distinct centres.
+ * Results are identical, bit for bit, for any number of threads.
+ * @param nx, ny    grid size, each 1..100000, nx * ny <= 10^9 (the paper: 100 x 100)
+ * @param options   NULL for the defaults (rule set S0, axis z)
+ * @param progress  NULL, or called now and then with the fraction done; non-zero cancels
+ *                  (::PB_ERR_CANCELLED, nothing is written)
+ * @param map_capacity  length of @p tau_map, >= nx * ny (ignored when tau_map is NULL)
+ * @param tau_map   NULL, or receives tau of start point (i, j) at [i + nx * j] (i fastest: an
+ *                  (nx, ny) Fortran array), NaN where the path failed
+ * @param summary_capacity  length of @p summary, >= PB_PTM_SUMMARY_COUNT (ignored when NULL)
+ * @param summary   NULL, or receives the ::pb_ptm_summary_value values
+ * @param result    NULL, or receives a result handle (destroy with pb_ptm_result_destroy())
+ */
+PB_API pb_status pb_tortuosity_grid(const pb_bed* bed, int32_t nx, int32_t ny, const pb_ptm_options* options,
+                                    pb_progress_fn progress, void* user, int64_t map_capacity,
+                                    double* tau_map, int32_t summary_capacity, double* summary,
+                                    pb_ptm_result** result);
+
+/** Destroy a result. NULL is accepted. */
+PB_API void pb_ptm_result_destroy(pb_ptm_result* result);
+
+/**
+ * Size of a result. Any out-pointer may be NULL.
+ * @param distinct_paths  number of distinct paths traced (start points on one first triangle
+ *                        share a path)
+ * @param has_polylines   1 when the run kept the points of every path ("polylines" = 1)
+ */
+PB_API pb_status pb_ptm_result_info(const pb_ptm_result* result, int32_t* nx, int32_t* ny,
+                                    int64_t* distinct_paths, int32_t* has_polylines);
+
+/** The tau map again (as pb_tortuosity_grid() wrote it); capacity >= nx * ny. */
+PB_API pb_status pb_ptm_result_get_map(const pb_ptm_result* result, int64_t capacity, double* tau_map);
+
+/** The summary again; capacity >= PB_PTM_SUMMARY_COUNT. */
+PB_API pb_status pb_ptm_result_get_summary(const pb_ptm_result* result, int32_t capacity, double* summary);
+
+/**
+ * Per start point records, index s = i + nx * j; @p capacity >= nx * ny start points. Any array
+ * may be NULL (not wanted).
+ * @param status     ::pb_path_status of each path
+ * @param path_id    index of its distinct path, 0..distinct_paths-1 (-1 for a start failure)
+ * @param tau        tau (NaN unless ok)
+ * @param length     L_p [m] (as far as it got, for a failed path)
+ * @param steps      tetrahedral steps taken
+ * @param triangles  3 per start point: the sphere indices of the first triangle (-1 for a start
+ *                   failure), ascending
+ * @param start_points, end_points  3 per start point: first and last point of the path [m], bed
+ *                   coordinates (the start point itself for a start failure)
+ */
+PB_API pb_status pb_ptm_result_get_paths(const pb_ptm_result* result, int64_t capacity, int32_t* status,
+                                         int64_t* path_id, double* tau, double* length, int64_t* steps,
+                                         int64_t* triangles, double* start_points, double* end_points);
+
+/**
+ * Points of the path from start point @p start (0..nx*ny-1): query-then-fill. *n_points
+ * receives the number of points; @p points (3 per point, x y z [m]) may be NULL to query only,
+ * otherwise @p capacity (in points) must be >= *n_points.
+ * @return ::PB_ERR_UNSUPPORTED unless the run kept polylines ("polylines" = 1)
+ */
+PB_API pb_status pb_ptm_result_get_polyline(const pb_ptm_result* result, int64_t start, int64_t capacity,
+                                            double* points, int64_t* n_points);
+
+/**
+ * Write the tau map as CSV: one row per start point "i,j,x,y,z,tau,status,path_id" (start point
+ * coordinates in bed coordinates [m]; tau is nan for a failed path). Atomic.
+ */
+PB_API pb_status pb_ptm_result_write_map_csv(const pb_ptm_result* result, const char* path);
+
+/**
+ * Write the tau map as an SVG heat map like the paper's Fig. 16: one cell per start point, a
+ * colour scale with its range, failed paths grey. Atomic.
+ */
+PB_API pb_status pb_ptm_result_write_heatmap_svg(const pb_ptm_result* result, const char* path);
+
+/**
+ * Write the distinct ok paths as legacy VTK PolyData lines for ParaView, with cell arrays "tau"
+ * and "starts" (start points sharing the path). Atomic.
+ * @return ::PB_ERR_UNSUPPORTED unless the run kept polylines
+ */
+PB_API pb_status pb_ptm_result_write_paths_vtk(const pb_ptm_result* result, const char* path);
+
+/** Number of values pb_tortuosity_grid() summarises (== PB_PTM_SUMMARY_COUNT). */
+PB_API int32_t pb_ptm_summary_value_count(void);
+/** Key of a summary value, e.g. "tau_mean"; NULL if out of range. */
+PB_API const char* pb_ptm_summary_key(int32_t index);
+/** SI unit of a summary value; NULL if out of range. */
+PB_API const char* pb_ptm_summary_unit(int32_t index);
 
 /**@}*/
 
