@@ -17,6 +17,7 @@ add_executable(porebed_unit_tests
   unit/test_tortuosity_correlations.cpp
   unit/test_bed_files.cpp
   unit/test_indirect_properties.cpp
+  unit/test_ptm.cpp
 )
 target_link_libraries(porebed_unit_tests PRIVATE porebed_core GTest::gtest_main)
 gtest_discover_tests(porebed_unit_tests DISCOVERY_TIMEOUT 60)
@@ -30,6 +31,7 @@ add_executable(porebed_capi_tests
   capi/test_fit_api.cpp
   capi/test_closure_api.cpp
   capi/test_rem_api.cpp
+  capi/test_ptm_api.cpp
 )
 target_link_libraries(porebed_capi_tests PRIVATE porebed GTest::gtest_main)
 target_compile_definitions(porebed_capi_tests PRIVATE
