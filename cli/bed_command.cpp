@@ -45,11 +45,9 @@ void generate(const GenerateOptions& o) {
   check(pb_rem_options_set(options.get(), "expansion_factor", o.k));
   check(pb_rem_options_set(options.get(), "seed", static_cast<double>(o.seed)));
   check(pb_rem_options_set(options.get(), "threads", o.threads));
-  for (const std::string& kv : o.sets) {
-    const auto eq = kv.find('=');
-    if (eq == std::string::npos) throw std::invalid_argument("--set: '" + kv + "' is not key=value");
-    check(pb_rem_options_set(options.get(), kv.substr(0, eq).c_str(), std::stod(kv.substr(eq + 1))));
-  }
+  apply_settings(o.sets, [&](const std::string& key, double value) {
+    check(pb_rem_options_set(options.get(), key.c_str(), value));
+  });
   std::vector<double> report(PB_REM_REPORT_COUNT);
   int last = -1;
   const pb_status status = pb_rem_run(bed.get(), o.porosity, options.get(), o.quiet ? nullptr : show_progress,

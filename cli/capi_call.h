@@ -5,6 +5,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "porebed/porebed.h"
 
@@ -12,6 +13,22 @@ namespace pb::cli {
 
 inline void check(pb_status status) {
   if (status != PB_OK) throw std::runtime_error(pb_last_error());
+}
+
+// Applies each "key=value" of a repeated --set option through `set(key, value)`.
+template <class Setter>
+void apply_settings(const std::vector<std::string>& settings, Setter&& set) {
+  for (const std::string& kv : settings) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos) throw std::invalid_argument("--set: '" + kv + "' is not key=value");
+    double value = 0;
+    try {
+      value = std::stod(kv.substr(eq + 1));
+    } catch (const std::exception&) {
+      throw std::invalid_argument("--set: '" + kv + "' has no number after '='");
+    }
+    set(kv.substr(0, eq), value);
+  }
 }
 
 struct PsdDeleter {

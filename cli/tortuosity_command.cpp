@@ -73,11 +73,9 @@ void run(const TortuosityOptions& o) {
   check(pb_ptm_options_set(options.get(), "margin", parse_length(o.margin, "--margin")));
   check(pb_ptm_options_set(options.get(), "threads", o.threads));
   check(pb_ptm_options_set(options.get(), "polylines", o.paths.empty() ? 0 : 1));
-  for (const std::string& kv : o.sets) {
-    const auto eq = kv.find('=');
-    if (eq == std::string::npos) throw std::invalid_argument("--set: '" + kv + "' is not key=value");
-    check(pb_ptm_options_set(options.get(), kv.substr(0, eq).c_str(), std::stod(kv.substr(eq + 1))));
-  }
+  apply_settings(o.sets, [&](const std::string& key, double value) {
+    check(pb_ptm_options_set(options.get(), key.c_str(), value));
+  });
 
   pb_bed* raw_bed = nullptr;
   check(pb_bed_read_csv(o.file.c_str(), &raw_bed));

@@ -7,10 +7,11 @@
  *   caller checks status (0 = PB_OK) and reads pb_last_error(). Every output is None when
  *   status != PB_OK.
  * - Out-pointers (int32_t*, int64_t*, double*) become outputs in the tuple, in C order.
- * - Handles (pb_psd*, pb_fit*, pb_bed*, pb_rem_options*) are opaque SWIG pointer objects; None
- *   is passed to C as NULL. Nothing here frees a handle for you: call pb_psd_destroy() /
- *   pb_fit_destroy() / pb_bed_destroy() / pb_rem_options_destroy() exactly once (the porebed
- *   package does).
+ * - Handles (pb_psd*, pb_fit*, pb_bed*, pb_rem_options*, pb_ptm_options*, pb_ptm_result*) are
+ *   opaque SWIG pointer objects; None is passed to C as NULL. Nothing here frees a handle for
+ *   you: call pb_psd_destroy() / pb_fit_destroy() / pb_bed_destroy() / pb_rem_options_destroy()
+ *   / pb_ptm_options_destroy() / pb_ptm_result_destroy() exactly once (the porebed package
+ *   does).
  * - File paths are str, bytes or os.PathLike (encoded with the file system encoding, as open()
  *   does); None is passed to C as NULL.
  * - Input arrays are anything numpy can turn into a 1-D float64 array; their length is passed
@@ -19,8 +20,9 @@
  * - Python-level argument errors (wrong type, not 1-D, mismatched lengths, read-only buffer,
  *   integer overflow) raise TypeError / ValueError / OverflowError before C is called.
  * - The GIL is released around every C call, so distinct handles (or one shared, immutable
- *   handle) can be used from several Python threads at once. The progress callable of
- *   pb_rem_run() is called through a C trampoline that re-acquires the GIL for the call.
+ *   handle) can be used from several Python threads at once. The progress callables of
+ *   pb_rem_run() and pb_tortuosity_grid() are called through a C trampoline that re-acquires
+ *   the GIL for the call.
  */
 %module(package="porebed", threads="1",
         docstring="Low-level SWIG binding of the porebed C API (see porebed.h); use the porebed "
@@ -83,6 +85,20 @@
 %apply int64_t* PB_OUTPUT { int64_t* n };
 %apply double* PB_OUTPUT { double* lx, double* ly, double* lz, double* value };
 %apply int32_t* PB_OUTPUT { int32_t* flags };
+/* pb_ptm_result_info (pb_ptm_options_get uses double* value above) */
+%apply int32_t* PB_OUTPUT { int32_t* nx, int32_t* ny, int32_t* has_polylines };
+%apply int64_t* PB_OUTPUT { int64_t* distinct_paths };
+
+/* pb_ptm_result_get_polyline's int64_t* n_points is written also on PB_ERR_BUFFER_TOO_SMALL
+ * (query-then-fill), like length above. */
+%typemap(in, numinputs=0) int64_t* n_points (int64_t temp = 0) {
+  $1 = &temp;
+}
+%typemap(argout) int64_t* n_points {
+  $result = SWIG_Python_AppendOutput($result,
+      (result == PB_OK || result == PB_ERR_BUFFER_TOO_SMALL) ? PyLong_FromLongLong(*$1)
+                                                              : SWIG_Py_Void());
+}
 
 /* pb_closure_openfoam_entry's int64_t* length is written also on PB_ERR_BUFFER_TOO_SMALL. */
 %typemap(in, numinputs=0) int64_t* length (int64_t temp = 0) {
@@ -126,6 +142,8 @@
 %pb_handle_out(pb_fit)
 %pb_handle_out(pb_bed)
 %pb_handle_out(pb_rem_options)
+%pb_handle_out(pb_ptm_options)
+%pb_handle_out(pb_ptm_result)
 
 /* Output buffers (capacity, double* values): a writable, C-contiguous 1-D float64 numpy
  * array; its length is the capacity. Like numpy.i's (DIM1, INPLACE_ARRAY1), plus a check that
@@ -157,6 +175,62 @@
 %pb_output_buffer(int64_t, INT64_MAX, capacity, centers)
 %pb_output_buffer(int64_t, INT64_MAX, capacity, radii)
 %pb_output_buffer(int32_t, INT32_MAX, capacity, report)
+%pb_output_buffer(int64_t, INT64_MAX, capacity, tau_map)
+%pb_output_buffer(int32_t, INT32_MAX, capacity, summary)
+
+/* Optional output buffers (capacity, double* values) of pb_tortuosity_grid: None gives
+ * (0, NULL) - not wanted, which C accepts -, anything else is checked as above. */
+%define %pb_optional_output_buffer(DIM_TYPE, DIM_MAX, DIM_NAME, DATA_NAME)
+%typecheck(SWIG_TYPECHECK_DOUBLE_ARRAY, fragment="NumPy_Macros") (DIM_TYPE DIM_NAME, double* DATA_NAME) {
+  $1 = $input == Py_None
+       || (is_array($input) && PyArray_EquivTypenums(array_type($input), NPY_DOUBLE));
+}
+%typemap(in, fragment="NumPy_Fragments") (DIM_TYPE DIM_NAME, double* DATA_NAME)
+    (PyArrayObject* buf = NULL, npy_intp buf_len = 0) {
+  if ($input == Py_None) {
+    $1 = 0;
+    $2 = NULL;
+  } else {
+    buf = obj_to_array_no_conversion($input, NPY_DOUBLE);
+    if (!buf || !require_dimensions(buf, 1) || !require_contiguous(buf) || !require_native(buf))
+      SWIG_fail;
+    if (!PyArray_ISWRITEABLE(buf)) {
+      PyErr_SetString(PyExc_ValueError, "$symname: the output buffer is a read-only numpy array");
+      SWIG_fail;
+    }
+    buf_len = PyArray_DIM(buf, 0);
+    $1 = (DIM_TYPE)(buf_len > (npy_intp)(DIM_MAX) ? (DIM_MAX) : buf_len);
+    $2 = (double*)PyArray_DATA(buf);
+  }
+}
+%enddef
+%pb_optional_output_buffer(int64_t, INT64_MAX, map_capacity, tau_map)
+%pb_optional_output_buffer(int32_t, INT32_MAX, summary_capacity, summary)
+
+/* pb_ptm_result_get_polyline's (capacity, points): None (a size query: NULL, capacity 0) or a
+ * writable C-contiguous 1-D float64 array of 3 values (x, y, z) per point; the capacity C gets
+ * is in points, len(points) // 3. */
+%typecheck(SWIG_TYPECHECK_DOUBLE_ARRAY, fragment="NumPy_Macros") (int64_t capacity, double* points) {
+  $1 = $input == Py_None
+       || (is_array($input) && PyArray_EquivTypenums(array_type($input), NPY_DOUBLE));
+}
+%typemap(in, fragment="NumPy_Fragments") (int64_t capacity, double* points)
+    (PyArrayObject* buf = NULL) {
+  if ($input == Py_None) {
+    $1 = 0;
+    $2 = NULL;
+  } else {
+    buf = obj_to_array_no_conversion($input, NPY_DOUBLE);
+    if (!buf || !require_dimensions(buf, 1) || !require_contiguous(buf) || !require_native(buf))
+      SWIG_fail;
+    if (!PyArray_ISWRITEABLE(buf)) {
+      PyErr_SetString(PyExc_ValueError, "$symname: the output buffer is a read-only numpy array");
+      SWIG_fail;
+    }
+    $1 = (int64_t)(PyArray_DIM(buf, 0) / 3);
+    $2 = (double*)PyArray_DATA(buf);
+  }
+}
 /* outputs of the glue below, whose C functions take no capacity */
 %pb_output_buffer(int64_t, INT64_MAX, n_y_out, y_out)
 %pb_output_buffer(int64_t, INT64_MAX, n_indicator, indicator)
@@ -214,6 +288,11 @@
 %pb_glue(pb_py_bed_write_csv)
 %pb_glue(pb_py_bed_write_vtk)
 %pb_glue(pb_py_rem_run)
+%pb_glue(pb_py_tortuosity_grid)
+%pb_glue(pb_py_ptm_result_get_paths)
+%pb_glue(pb_py_ptm_result_write_map_csv)
+%pb_glue(pb_py_ptm_result_write_heatmap_svg)
+%pb_glue(pb_py_ptm_result_write_paths_vtk)
 
 /* ---------------------------------------------------------------------------------------- */
 /* Which functions are wrapped: exactly those listed here (each has its typemaps above or    */
@@ -295,6 +374,25 @@
 %rename("%s") pb_rem_option_key;
 %rename("%s") pb_rem_report_count;
 %rename("%s") pb_rem_report_key;
+/* geometric tortuosity: Path Tracking Method, Regular Grid Method */
+%rename("%s") pb_ptm_options_create;
+%rename("%s") pb_ptm_options_destroy;
+%rename("%s") pb_ptm_options_set;
+%rename("%s") pb_ptm_options_get;
+%rename("%s") pb_ptm_options_set_variant;
+%rename("%s") pb_ptm_options_variant;
+%rename("%s") pb_ptm_option_count;
+%rename("%s") pb_ptm_option_key;
+%rename("%s") pb_ptm_variant_count;
+%rename("%s") pb_ptm_variant_name;
+%rename("%s") pb_ptm_result_destroy;
+%rename("%s") pb_ptm_result_info;
+%rename("%s") pb_ptm_result_get_map;
+%rename("%s") pb_ptm_result_get_summary;
+%rename("%s") pb_ptm_result_get_polyline;
+%rename("%s") pb_ptm_summary_value_count;
+%rename("%s") pb_ptm_summary_key;
+%rename("%s") pb_ptm_summary_unit;
 /* Replaced by glue of the same Python name (below): */
 %rename(pb_psd_create_bins) pb_py_psd_create_bins;
 %rename(pb_psd_create_cumulative) pb_py_psd_create_cumulative;
@@ -309,6 +407,11 @@
 %rename(pb_bed_write_csv) pb_py_bed_write_csv;
 %rename(pb_bed_write_vtk) pb_py_bed_write_vtk;
 %rename(pb_rem_run) pb_py_rem_run;
+%rename(pb_tortuosity_grid) pb_py_tortuosity_grid;
+%rename(pb_ptm_result_get_paths) pb_py_ptm_result_get_paths;
+%rename(pb_ptm_result_write_map_csv) pb_py_ptm_result_write_map_csv;
+%rename(pb_ptm_result_write_heatmap_svg) pb_py_ptm_result_write_heatmap_svg;
+%rename(pb_ptm_result_write_paths_vtk) pb_py_ptm_result_write_paths_vtk;
 
 /* ---------------------------------------------------------------------------------------- */
 /* Glue for the C functions whose signatures do not map onto Python directly: arrays that    */
@@ -370,8 +473,9 @@ static int pb_py_path(PyObject* path, PyObject** bytes) {
   return PyUnicode_FSConverter(path, bytes) ? 1 : 0;
 }
 
-/* State of one pb_rem_run() call shared with its progress trampoline: the Python callable
- * (NULL for None) and the first exception the trampoline met (NULL while there is none). */
+/* State of one pb_rem_run() or pb_tortuosity_grid() call shared with its progress trampoline:
+ * the Python callable (NULL for None) and the first exception the trampoline met (NULL while
+ * there is none). */
 typedef struct pb_py_progress_state {
   PyObject* callable;
   PyObject* error_type;
@@ -379,8 +483,8 @@ typedef struct pb_py_progress_state {
   PyObject* error_traceback;
 } pb_py_progress_state;
 
-/* Keep the exception now set on this thread for the caller of pb_rem_run() (the first one
- * wins) and ask C to cancel. */
+/* Keep the exception now set on this thread for the caller of pb_rem_run() /
+ * pb_tortuosity_grid() (the first one wins) and ask C to cancel. */
 static int32_t pb_py_progress_failed(pb_py_progress_state* state) {
   if (state->error_type == NULL) {
     PyErr_Fetch(&state->error_type, &state->error_value, &state->error_traceback);
@@ -391,9 +495,9 @@ static int32_t pb_py_progress_failed(pb_py_progress_state* state) {
 }
 
 /* pb_progress_fn: re-acquire the GIL, check for a pending signal (Ctrl-C cancels the run, and
- * its KeyboardInterrupt is raised when pb_rem_run() returns), call the Python callable with
- * (fraction, stage) and cancel if it returns something true. Once an exception is kept every
- * further call only cancels. */
+ * its KeyboardInterrupt is raised when pb_rem_run() / pb_tortuosity_grid() returns), call the
+ * Python callable with (fraction, stage) and cancel if it returns something true. Once an
+ * exception is kept every further call only cancels. */
 static int32_t pb_py_progress_trampoline(void* user, double fraction, const char* stage) {
   pb_py_progress_state* state = (pb_py_progress_state*)user;
   int32_t cancel = 0;
@@ -701,6 +805,197 @@ pb_status pb_py_rem_run(pb_bed* bed, double porosity, const pb_rem_options* opti
 }
 %}
 
+%feature("docstring") pb_py_tortuosity_grid
+"pb_tortuosity_grid(bed, nx, ny, options, progress, tau_map, summary) -> (status, result)
+
+Geometric tortuosity of a bed by the Path Tracking Method on a regular grid of nx x ny start
+points (each 1..100000, nx * ny <= 10^9). options is a pb_ptm_options handle or None (the
+defaults: rule set S0, paths along z). tau_map is None or a writable float64 array of length
+>= nx * ny that receives tau of start point (i, j) at [i + nx * j] (i fastest; NaN where the
+path failed); summary is None or a writable float64 array of length >= PB_PTM_SUMMARY_COUNT
+that receives the PB_PTM_* summary values. result is a new pb_ptm_result handle (None unless
+status == PB_OK) that the caller destroys with pb_ptm_result_destroy().
+progress is None or a callable progress(fraction: float, stage: str) -> bool ('start points',
+'paths', 'done'), called with the GIL held on the calling thread now and then; a true result
+cancels the run (PB_ERR_CANCELLED, nothing written). The GIL is released for the run. An
+exception raised by progress - or a KeyboardInterrupt from Ctrl-C, also without a progress
+callable - cancels the run and is raised when it returns. Raises TypeError if progress is
+neither None nor callable.";
+
+%feature("docstring") pb_py_ptm_result_get_paths
+"pb_ptm_result_get_paths(result, capacity, status, path_id, tau, length, steps, triangles,
+start_points, end_points) -> status
+
+Per start point records, index s = i + nx * j, for capacity >= nx * ny start points. Each
+array is None (not wanted) or a writable, C-contiguous 1-D numpy array of exactly this dtype
+and at least this length: status int32 (capacity; PB_PATH_* values), path_id int64 (capacity;
+-1 for a start failure), tau float64 (capacity; NaN unless ok), length float64 (capacity; L_p
+[m]), steps int64 (capacity), triangles int64 (3 capacity: the first triangle's sphere
+indices, ascending, -1 for a start failure), start_points and end_points float64 (3 capacity:
+x y z [m] of the first and last point of each path). Raises TypeError for a wrong dtype and
+ValueError for an array that is too short, not 1-D, not contiguous or read-only.";
+
+%feature("docstring") pb_py_ptm_result_write_map_csv
+"pb_ptm_result_write_map_csv(result, path) -> status: write the tau map as CSV, one row
+'i,j,x,y,z,tau,status,path_id' per start point, atomically. path is a str, bytes or
+os.PathLike.";
+
+%feature("docstring") pb_py_ptm_result_write_heatmap_svg
+"pb_ptm_result_write_heatmap_svg(result, path) -> status: write the tau map as an SVG heat map
+(the paper's Fig. 16; failed paths grey), atomically. path is a str, bytes or os.PathLike.";
+
+%feature("docstring") pb_py_ptm_result_write_paths_vtk
+"pb_ptm_result_write_paths_vtk(result, path) -> status: write the distinct ok paths as legacy
+VTK PolyData lines (cell arrays 'tau' and 'starts') for ParaView, atomically;
+PB_ERR_UNSUPPORTED unless the run kept polylines. path is a str, bytes or os.PathLike.";
+
+%inline %{
+pb_status pb_py_tortuosity_grid(const pb_bed* bed, int32_t nx, int32_t ny,
+                                const pb_ptm_options* options, PyObject* progress,
+                                int64_t map_capacity, double* tau_map, int32_t summary_capacity,
+                                double* summary, pb_ptm_result** out) {
+  pb_status status;
+  pb_py_progress_state state = {NULL, NULL, NULL, NULL};
+  if (progress != Py_None) {
+    if (!PyCallable_Check(progress)) {
+      PyErr_Format(PyExc_TypeError,
+                   "pb_tortuosity_grid: progress must be a callable taking (fraction, stage) "
+                   "or None, not %.200s", Py_TYPE(progress)->tp_name);
+      return PB_ERR_INVALID_ARGUMENT;
+    }
+    Py_INCREF(progress);
+    state.callable = progress;
+  }
+  /* The trampoline is passed also without a callable, so that Ctrl-C can cancel the run. */
+  Py_BEGIN_ALLOW_THREADS
+  status = pb_tortuosity_grid(bed, nx, ny, options, pb_py_progress_trampoline, &state,
+                              map_capacity, tau_map, summary_capacity, summary, out);
+  Py_END_ALLOW_THREADS
+  Py_XDECREF(state.callable);
+  if (state.error_type != NULL) {
+    /* The exception is raised instead of returning (status, result): never leak a handle
+     * (cannot happen - the trampoline cancelled the run - but cheap to make sure). */
+    if (status == PB_OK && *out != NULL) {
+      pb_ptm_result_destroy(*out);
+      *out = NULL;
+    }
+    PyErr_Restore(state.error_type, state.error_value, state.error_traceback);
+  }
+  return status;
+}
+%}
+
+%{
+/* An optional output array of pb_ptm_result_get_paths: None gives NULL; anything else must be a
+ * writable, C-contiguous, native 1-D numpy array of exactly the element type typenum holding at
+ * least per_start values for each of the capacity start points. 1 on success, else 0 with a
+ * TypeError / ValueError naming the array. */
+static int pb_py_paths_array(PyObject* obj, const char* name, int typenum, const char* type_name,
+                             int64_t per_start, int64_t capacity, void** data) {
+  PyArrayObject* a;
+  *data = NULL;
+  if (obj == Py_None) return 1;
+  if (!PyArray_Check(obj)) {
+    PyErr_Format(PyExc_TypeError,
+                 "pb_ptm_result_get_paths: %s must be a numpy %s array or None, not %.200s",
+                 name, type_name, Py_TYPE(obj)->tp_name);
+    return 0;
+  }
+  a = (PyArrayObject*)obj;
+  if (!PyArray_EquivTypenums(PyArray_TYPE(a), typenum)) {
+    PyErr_Format(PyExc_TypeError,
+                 "pb_ptm_result_get_paths: %s must be a numpy %s array; its dtype is %c%d",
+                 name, type_name, PyArray_DESCR(a)->kind, (int)PyArray_ITEMSIZE(a));
+    return 0;
+  }
+  if (PyArray_NDIM(a) != 1 || !PyArray_IS_C_CONTIGUOUS(a) || !PyArray_ISNOTSWAPPED(a)) {
+    PyErr_Format(PyExc_ValueError,
+                 "pb_ptm_result_get_paths: %s must be a 1-D, C-contiguous numpy array in native "
+                 "byte order", name);
+    return 0;
+  }
+  if (!PyArray_ISWRITEABLE(a)) {
+    PyErr_Format(PyExc_ValueError, "pb_ptm_result_get_paths: %s is a read-only numpy array",
+                 name);
+    return 0;
+  }
+  if (capacity > 0 && (int64_t)(PyArray_DIM(a, 0) / per_start) < capacity) {
+    PyErr_Format(PyExc_ValueError,
+                 "pb_ptm_result_get_paths: %s has %lld values but capacity = %lld start points "
+                 "need %lld per start point",
+                 name, (long long)PyArray_DIM(a, 0), (long long)capacity, (long long)per_start);
+    return 0;
+  }
+  *data = PyArray_DATA(a);
+  return 1;
+}
+%}
+
+%inline %{
+pb_status pb_py_ptm_result_get_paths(const pb_ptm_result* result, int64_t capacity,
+                                     PyObject* status, PyObject* path_id, PyObject* tau,
+                                     PyObject* length, PyObject* steps, PyObject* triangles,
+                                     PyObject* start_points, PyObject* end_points) {
+  pb_status rc;
+  void *status_data, *path_id_data, *tau_data, *length_data, *steps_data, *triangles_data,
+      *start_data, *end_data;
+  if (!pb_py_paths_array(status, "status", NPY_INT32, "int32", 1, capacity, &status_data) ||
+      !pb_py_paths_array(path_id, "path_id", NPY_INT64, "int64", 1, capacity, &path_id_data) ||
+      !pb_py_paths_array(tau, "tau", NPY_DOUBLE, "float64", 1, capacity, &tau_data) ||
+      !pb_py_paths_array(length, "length", NPY_DOUBLE, "float64", 1, capacity, &length_data) ||
+      !pb_py_paths_array(steps, "steps", NPY_INT64, "int64", 1, capacity, &steps_data) ||
+      !pb_py_paths_array(triangles, "triangles", NPY_INT64, "int64", 3, capacity,
+                         &triangles_data) ||
+      !pb_py_paths_array(start_points, "start_points", NPY_DOUBLE, "float64", 3, capacity,
+                         &start_data) ||
+      !pb_py_paths_array(end_points, "end_points", NPY_DOUBLE, "float64", 3, capacity,
+                         &end_data))
+    return PB_ERR_INVALID_ARGUMENT;
+  Py_BEGIN_ALLOW_THREADS
+  rc = pb_ptm_result_get_paths(result, capacity, (int32_t*)status_data, (int64_t*)path_id_data,
+                               (double*)tau_data, (double*)length_data, (int64_t*)steps_data,
+                               (int64_t*)triangles_data, (double*)start_data,
+                               (double*)end_data);
+  Py_END_ALLOW_THREADS
+  return rc;
+}
+
+pb_status pb_py_ptm_result_write_map_csv(const pb_ptm_result* result, PyObject* path) {
+  pb_status status;
+  PyObject* bytes;
+  if (!pb_py_path(path, &bytes)) return PB_ERR_INVALID_ARGUMENT;
+  Py_BEGIN_ALLOW_THREADS
+  status = pb_ptm_result_write_map_csv(result, bytes != NULL ? PyBytes_AS_STRING(bytes) : NULL);
+  Py_END_ALLOW_THREADS
+  Py_XDECREF(bytes);
+  return status;
+}
+
+pb_status pb_py_ptm_result_write_heatmap_svg(const pb_ptm_result* result, PyObject* path) {
+  pb_status status;
+  PyObject* bytes;
+  if (!pb_py_path(path, &bytes)) return PB_ERR_INVALID_ARGUMENT;
+  Py_BEGIN_ALLOW_THREADS
+  status = pb_ptm_result_write_heatmap_svg(result,
+                                           bytes != NULL ? PyBytes_AS_STRING(bytes) : NULL);
+  Py_END_ALLOW_THREADS
+  Py_XDECREF(bytes);
+  return status;
+}
+
+pb_status pb_py_ptm_result_write_paths_vtk(const pb_ptm_result* result, PyObject* path) {
+  pb_status status;
+  PyObject* bytes;
+  if (!pb_py_path(path, &bytes)) return PB_ERR_INVALID_ARGUMENT;
+  Py_BEGIN_ALLOW_THREADS
+  status = pb_ptm_result_write_paths_vtk(result,
+                                         bytes != NULL ? PyBytes_AS_STRING(bytes) : NULL);
+  Py_END_ALLOW_THREADS
+  Py_XDECREF(bytes);
+  return status;
+}
+%}
+
 /* ---------------------------------------------------------------------------------------- */
 /* Docstrings of the wrapped C functions (Python signatures; units SI).                      */
 /* ---------------------------------------------------------------------------------------- */
@@ -872,6 +1167,59 @@ pb_rem_option_key()); a status naming the key and its range for an unknown key o
 "pb_rem_report_count() -> int: number of values pb_rem_run() reports.";
 %feature("docstring") pb_rem_report_key
 "pb_rem_report_key(index) -> str or None, e.g. 'porosity'.";
+%feature("docstring") pb_ptm_options_create
+"pb_ptm_options_create() -> (status, options): PTM options with every default (rule set S0,
+paths along z).";
+%feature("docstring") pb_ptm_options_destroy
+"pb_ptm_options_destroy(options) -> None: free options (None is ignored).";
+%feature("docstring") pb_ptm_options_set
+"pb_ptm_options_set(options, key, value) -> status: set one option (keys from
+pb_ptm_option_key(), e.g. 'axis', 'margin', 'polylines', 'threads'); a status naming the key
+and its range for an unknown key or bad value.";
+%feature("docstring") pb_ptm_options_get
+"pb_ptm_options_get(options, key) -> (status, value).";
+%feature("docstring") pb_ptm_options_set_variant
+"pb_ptm_options_set_variant(options, variant) -> status: set the rule options
+('vertical_start', 'particle_choice', 'ideal_location') to the named rule set 'S0', 'S2', 'S4'
+or 'V3'; the other options are left alone.";
+%feature("docstring") pb_ptm_options_variant
+"pb_ptm_options_variant(options) -> str or None: the rule set the options follow ('S0', ... or
+'custom'); None for None.";
+%feature("docstring") pb_ptm_option_count
+"pb_ptm_option_count() -> int: number of PTM option keys.";
+%feature("docstring") pb_ptm_option_key
+"pb_ptm_option_key(index) -> str or None, e.g. 'axis'.";
+%feature("docstring") pb_ptm_variant_count
+"pb_ptm_variant_count() -> int: number of named PTM rule sets.";
+%feature("docstring") pb_ptm_variant_name
+"pb_ptm_variant_name(index) -> str or None, e.g. 'S0'.";
+%feature("docstring") pb_ptm_result_destroy
+"pb_ptm_result_destroy(result) -> None: free a tortuosity result (None is ignored); never use
+result afterwards.";
+%feature("docstring") pb_ptm_result_info
+"pb_ptm_result_info(result) -> (status, nx, ny, distinct_paths, has_polylines): grid size,
+number of distinct paths traced (ok or failed; path_id runs 0..distinct_paths-1) and 1 if the
+run kept every path's points.";
+%feature("docstring") pb_ptm_result_get_map
+"pb_ptm_result_get_map(result, out) -> status: the tau map into the float64 array out
+(len(out) >= nx * ny), tau of start point (i, j) at [i + nx * j], NaN where the path failed.";
+%feature("docstring") pb_ptm_result_get_summary
+"pb_ptm_result_get_summary(result, out) -> status: the PB_PTM_* summary values into the float64
+array out (len(out) >= PB_PTM_SUMMARY_COUNT).";
+%feature("docstring") pb_ptm_result_get_polyline
+"pb_ptm_result_get_polyline(result, start, points) -> (status, n_points)
+
+Points of the path from start point start = i + nx * j (0..nx*ny-1), query-then-fill: points
+is None (a size query) or a writable float64 array of 3 values x y z [m] per point, whose
+capacity in points is len(points) // 3. n_points is returned with PB_OK and with
+PB_ERR_BUFFER_TOO_SMALL; 0 for a start failure. PB_ERR_UNSUPPORTED unless the run kept
+polylines (option 'polylines' = 1).";
+%feature("docstring") pb_ptm_summary_value_count
+"pb_ptm_summary_value_count() -> int: number of values pb_tortuosity_grid() summarises.";
+%feature("docstring") pb_ptm_summary_key
+"pb_ptm_summary_key(index) -> str or None, e.g. 'tau_mean'.";
+%feature("docstring") pb_ptm_summary_unit
+"pb_ptm_summary_unit(index) -> str or None, e.g. 'm' ('1' = dimensionless).";
 
 /* ---------------------------------------------------------------------------------------- */
 /* The C API itself                                                                          */

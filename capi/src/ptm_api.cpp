@@ -135,13 +135,13 @@ pb_status pb_tortuosity_grid(const pb_bed* bed, int32_t nx, int32_t ny, const pb
 
 void pb_ptm_result_destroy(pb_ptm_result* result) { delete result; }
 
-pb_status pb_ptm_result_info(const pb_ptm_result* result, int32_t* nx, int32_t* ny, int64_t* distinct_paths,
+pb_status pb_ptm_result_info(const pb_ptm_result* result, int32_t* nx, int32_t* ny, int64_t* traced_paths,
                              int32_t* has_polylines) {
   return guarded(__func__, [&] {
     const GridResult& r = result_of(result);
     if (nx != nullptr) *nx = r.nx;
     if (ny != nullptr) *ny = r.ny;
-    if (distinct_paths != nullptr) *distinct_paths = static_cast<int64_t>(r.paths.size());
+    if (traced_paths != nullptr) *traced_paths = static_cast<int64_t>(r.paths.size());
     if (has_polylines != nullptr) *has_polylines = r.has_polylines ? 1 : 0;
   });
 }

@@ -32,3 +32,15 @@ set_tests_properties(example_python_generate_bed PROPERTIES
   FAIL_REGULAR_EXPRESSION "Traceback|Error|failed"
   LABELS "python;examples"
   TIMEOUT 300)
+
+# Geometric tortuosity by the Path Tracking Method on that bed (writes tau_map.csv, tau_map.svg
+# and tau_paths.vtk here).
+add_test(NAME example_python_tortuosity
+  COMMAND ${Python3_EXECUTABLE} "${CMAKE_CURRENT_SOURCE_DIR}/tortuosity.py" "${CMAKE_CURRENT_BINARY_DIR}"
+  WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+set_tests_properties(example_python_tortuosity PROPERTIES
+  ENVIRONMENT "${_pb_example_env}"
+  PASS_REGULAR_EXPRESSION "tau_mean = [0-9.e+-]+ 1"
+  FAIL_REGULAR_EXPRESSION "Traceback|Error|failed:"
+  LABELS "python;examples"
+  TIMEOUT 300)

@@ -105,9 +105,23 @@ PathResult PathTracker::trace(const Triangle& start, bool keep_polyline) const {
       const Point& c = tree.centre(i);
       return c[2] > top && dot(c - gc, normal) > 0;
     };
+    // Any candidate farther than `reach` from IL would give a step longer than the guard: with
+    // c the new and v the dropped centre, 3 |step| = |c - v| >= |c - IL| - |IL - GC| - |v - GC|.
+    // Searching within it is exact and spares the many fruitless searches of the top layer.
+    double spread = 0;
+    for (std::uint32_t v : t) spread = std::max(spread, norm(tree.centre(v) - gc));
+    const double reach = 3 * longest_step + spread + norm(il - gc);
+    const bool near_top = z_top - gc[2] <= close_below;
     std::uint32_t next = 0;
-    if (tree.best(il, score(), 1, candidate, &next) == 0) {
-      if (z_top - gc[2] <= close_below) return close_vertically();
+    bool found = tree.best(il, score(), 1, candidate, &next, reach) == 1;
+    // By surface distance a centre beyond reach scores >= reach - r_max, so a closer find is the
+    // best overall only below that; otherwise (rare) search the whole tree.
+    const bool certain = found && (score() == Score::CentreDistance ||
+                                   norm(tree.centre(next) - il) - tree.radius(next) < reach - tree.max_radius());
+    if (!found && near_top) return close_vertically();  // none, or only overlong steps: close
+    if (!certain) found = tree.best(il, score(), 1, candidate, &next) == 1;
+    if (!found) {
+      if (near_top) return close_vertically();
       return finish(PathStatus::NoCandidate, gc);
     }
     // Drop the lowest vertex (the new face's centroid is then highest); on equal heights the one
@@ -132,7 +146,7 @@ PathResult PathTracker::trace(const Triangle& start, bool keep_polyline) const {
     const Point step = moved_frame.gc - gc;
     const double step_length = norm(step);
     if (step_length > longest_step) {
-      if (z_top - gc[2] <= close_below) return close_vertically();
+      if (near_top) return close_vertically();
       return finish(PathStatus::StepGuard, gc);
     }
     ++path.steps;

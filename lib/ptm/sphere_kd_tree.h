@@ -10,6 +10,7 @@
 // than the k-th unfiltered neighbour.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -41,9 +42,12 @@ class SphereKdTree {
   double max_radius() const { return r_max_; }
 
   // Writes up to k (1..kMaxResults) indices accepted by `accept(index)` to `out`, ordered by
-  // (score, index) - so ties go to the lower index - and returns how many were found.
+  // (score, index) - so ties go to the lower index - and returns how many were found. Only
+  // centres closer than `reach` to q are considered (all by default): a search that may come
+  // back empty then stops at that radius instead of visiting the whole tree.
   template <class Accept>
-  int best(const Point& q, Score score, int k, Accept&& accept, std::uint32_t* out) const;
+  int best(const Point& q, Score score, int k, Accept&& accept, std::uint32_t* out,
+           double reach = std::numeric_limits<double>::infinity()) const;
 
  private:
   struct Cloud {
@@ -71,21 +75,25 @@ class SphereKdTree {
 template <class Accept>
 class SphereKdTree::BestResults {
  public:
-  BestResults(const SphereKdTree& tree, Score score, int k, Accept& accept)
-      : tree_(tree), surface_(score == Score::SurfaceDistance), k_(k), accept_(accept) {}
+  BestResults(const SphereKdTree& tree, Score score, int k, Accept& accept, double reach)
+      : tree_(tree),
+        surface_(score == Score::SurfaceDistance),
+        k_(k),
+        accept_(accept),
+        reach2_(std::isfinite(reach) ? reach * reach : std::numeric_limits<double>::max()) {}
 
   int size() const { return count_; }
   bool full() const { return count_ == k_; }
   std::uint32_t index(int i) const { return index_[i]; }
 
   double worstDist() const {
-    if (count_ < k_) return std::numeric_limits<double>::max();
+    if (count_ < k_) return reach2_;
     const double s = score_[k_ - 1];
     if (!surface_) return std::nextafter(s, std::numeric_limits<double>::max());  // keep exact ties
     // |c - q| - r >= |c - q| - r_max: nothing farther than (s + r_max) can improve; the factor
     // covers rounding of sqrt so that the exact comparison in addPoint decides every tie.
     const double reach = s + tree_.max_radius();
-    return reach <= 0 ? 0.0 : reach * reach * (1 + 1e-12) + 1e-300;
+    return std::min(reach2_, reach <= 0 ? 0.0 : reach * reach * (1 + 1e-12) + 1e-300);
   }
 
   bool addPoint(double d2, std::uint32_t i) {
@@ -117,16 +125,18 @@ class SphereKdTree::BestResults {
   bool surface_;
   int k_;
   Accept& accept_;
+  double reach2_;
   int count_ = 0;
   double score_[kMaxResults] = {};
   std::uint32_t index_[kMaxResults] = {};
 };
 
 template <class Accept>
-int SphereKdTree::best(const Point& q, Score score, int k, Accept&& accept, std::uint32_t* out) const {
+int SphereKdTree::best(const Point& q, Score score, int k, Accept&& accept, std::uint32_t* out,
+                       double reach) const {
   if (k < 1) return 0;
   if (k > kMaxResults) k = kMaxResults;
-  BestResults<std::remove_reference_t<Accept>> results(*this, score, k, accept);
+  BestResults<std::remove_reference_t<Accept>> results(*this, score, k, accept, reach);
   tree_->findNeighbors(results, q.data(), nanoflann::SearchParams(32, 0.0f));  // eps = 0: exact
   for (int i = 0; i < results.size(); ++i) out[i] = results.index(i);
   return results.size();

@@ -25,6 +25,7 @@ std::string number(double v) {
 
 // Short labels for the SVG (the CSV keeps 17 digits).
 std::string label(double v, int digits) {
+  if (std::fabs(v) < 0.5 * std::pow(10.0, -digits)) v = 0;  // no "-0.0000" for round-off
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.*f", digits, v);
   return buffer;
@@ -107,16 +108,25 @@ void write_tau_heatmap_svg(const GridResult& r, const std::string& path) {
                   (have_range ? label(r.summary.tau_mean, 4) : std::string("-")) + ", " +
                   std::to_string(r.summary.paths_failed) + " failed</text>\n");
     put(file, "<g shape-rendering=\"crispEdges\">\n");
-    for (std::size_t s = 0; s < r.starts(); ++s) {
-      const double i = static_cast<double>(s % static_cast<std::size_t>(r.nx));
-      const double j = static_cast<double>(s / static_cast<std::size_t>(r.nx));
+    // One rectangle per run of equal colour along a row: paths are shared by whole patches of
+    // start points (Fig. 16), so this keeps even a 1000 x 1000 map small.
+    const std::size_t nx = static_cast<std::size_t>(r.nx);
+    const auto colour_of = [&](std::size_t s) {
       const double tau = r.tau(s);
-      const std::string colour = std::isnan(tau) ? "#9e9e9e" : viridis((tau - lo) / span);
-      // Slight overdraw (+0.5 px) hides the hairline gaps renderers leave between abutting cells.
-      put(file, "<rect x=\"" + label(left + i * cell_w, 2) + "\" y=\"" + label(top + height - (j + 1) * cell_h, 2) +
-                    "\" width=\"" + label(cell_w + 0.5, 2) + "\" height=\"" + label(cell_h + 0.5, 2) + "\" fill=\"" +
-                    colour + "\"/>\n");
-    }
+      return std::isnan(tau) ? std::string("#9e9e9e") : viridis((tau - lo) / span);
+    };
+    for (std::size_t j = 0; j < static_cast<std::size_t>(r.ny); ++j)
+      for (std::size_t i = 0; i < nx;) {
+        const std::string colour = colour_of(i + nx * j);
+        std::size_t end = i + 1;
+        while (end < nx && colour_of(end + nx * j) == colour) ++end;
+        // Slight overdraw (+0.5 px) hides the hairline gaps renderers leave between cells.
+        put(file, "<rect x=\"" + label(left + static_cast<double>(i) * cell_w, 2) + "\" y=\"" +
+                      label(top + height - static_cast<double>(j + 1) * cell_h, 2) + "\" width=\"" +
+                      label(static_cast<double>(end - i) * cell_w + 0.5, 2) + "\" height=\"" +
+                      label(cell_h + 0.5, 2) + "\" fill=\"" + colour + "\"/>\n");
+        i = end;
+      }
     put(file, "</g>\n");
     put(file, "<rect x=\"" + label(left, 2) + "\" y=\"" + label(top, 2) + "\" width=\"" + label(width, 2) +
                   "\" height=\"" + label(height, 2) + "\" fill=\"none\" stroke=\"black\"/>\n");

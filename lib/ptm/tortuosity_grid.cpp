@@ -137,7 +137,7 @@ GridResult tortuosity_grid(const Bed& bed, int nx, int ny, const PtmOptions& opt
   // 1. First triangle of every start point (chunks, so that progress and cancel stay responsive).
   std::vector<Triangle> first(static_cast<std::size_t>(n));
   std::vector<char> started(static_cast<std::size_t>(n), 0);
-  constexpr std::int64_t kStartChunk = 1 << 16;
+  constexpr std::int64_t kStartChunk = 1 << 14;
   report(progress, 0.0, "start points");
   for (std::int64_t begin = 0; begin < n; begin += kStartChunk) {
     const std::int64_t end = std::min(n, begin + kStartChunk);
@@ -164,7 +164,7 @@ GridResult tortuosity_grid(const Bed& bed, int nx, int ny, const PtmOptions& opt
   // 3. One trace per distinct path.
   const std::int64_t distinct = static_cast<std::int64_t>(r.triangles.size());
   r.paths.resize(r.triangles.size());
-  constexpr std::int64_t kPathChunk = 2048;
+  constexpr std::int64_t kPathChunk = 512;
   for (std::int64_t begin = 0; begin < distinct; begin += kPathChunk) {
     const std::int64_t end = std::min(distinct, begin + kPathChunk);
     parallel_for(begin, end, threads, 4, [&](std::int64_t p) {
@@ -179,7 +179,7 @@ GridResult tortuosity_grid(const Bed& bed, int nx, int ny, const PtmOptions& opt
 
   r.summary = summarise(r, frame);
   r.summary.threads = threads;
-  report(progress, 1.0, "done");
+  if (progress) progress(1.0, "done");  // the work is done: too late to cancel
   return r;
 }
 

@@ -4,3 +4,5 @@ add_test(NAME cli_fit_closure
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_fit_closure.py $<TARGET_FILE:porebed_cli>)
 add_test(NAME cli_bed
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_bed.py $<TARGET_FILE:porebed_cli>)
+add_test(NAME cli_tortuosity
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_tortuosity.py $<TARGET_FILE:porebed_cli>)

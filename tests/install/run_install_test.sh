@@ -21,11 +21,14 @@ ls "$prefix/$libdir"/libporebed.so.* | grep -E 'libporebed\.so\.[0-9]+$' > /dev/
 
 step "CLI from the prefix"
 "$prefix/bin/porebed" direct --sigma 0.6mm | grep -q "969.7553"
+"$prefix/bin/porebed" bed generate --n 600 --porosity 0.45 --seed 3 --quiet --out "$work/bed.csv" > /dev/null
+"$prefix/bin/porebed" tortuosity "$work/bed.csv" --grid 20x20 --quiet --json | grep -q '"tau_mean"'
 
 step "C example via find_package"
 cmake -S "$src/examples/c" -B "$work/c-cmake" -DCMAKE_PREFIX_PATH="$prefix" > "$work/c-cmake.log"
 cmake --build "$work/c-cmake" > /dev/null
 "$work/c-cmake/porebed_example_c" | grep -E "S0_carman += 969\.7"
+(cd "$work" && "$work/c-cmake/porebed_example_c_tortuosity" | grep -E "paths_ok +400")
 
 step "C example via pkg-config"
 export PKG_CONFIG_PATH="$prefix/$libdir/pkgconfig"

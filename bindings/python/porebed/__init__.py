@@ -32,11 +32,17 @@ Beds and the Radius Expansion Method (paper sections 2.2.2, 3.3, 3.4)::
     print(report["porosity"], bed.properties()["porosity_box"], bed.centers.shape)
     bed.write_csv("bed.csv"); bed.write_vtk("bed.vtk")
 
+Geometric tortuosity by the Path Tracking Method (paper sections 2.2.3, 3.5)::
+
+    result = bed.tortuosity(100, 100, variant="S0")         # or porebed.tortuosity_grid(bed)
+    print(result.tau_mean, result.paths_ok, result.tau_map.shape)   # tau_map[i, j], (nx, ny)
+    result.write_heatmap_svg("tau.svg")
+
 Constants of the C header are exported under their C names (``PB_OK``, ``PB_ERR_OUT_OF_RANGE``,
 ``PB_LOG_WARNING``, ``PB_COUNTS_FLOOR``, ``PB_PSD_TRUNCATE``, ``PB_CUMULATIVE_BY_MASS``,
 ``PB_DIRECT_S0_CARMAN``, ``PB_DIRECT_COUNT``, ``PB_BED_PERIODIC_X``, ``PB_BED_POROSITY_BOX``,
-``PB_REM_POROSITY``, ...) and without the ``PB_`` prefix (``OK``,
-``ERR_OUT_OF_RANGE``, ``LOG_WARNING``, ``COUNTS_FLOOR``, ...).
+``PB_REM_POROSITY``, ``PB_PATH_OK``, ``PB_AXIS_Z``, ``PB_PTM_TAU_MEAN``, ...) and without the
+``PB_`` prefix (``OK``, ``ERR_OUT_OF_RANGE``, ``LOG_WARNING``, ``COUNTS_FLOOR``, ``PATH_OK``, ...).
 """
 
 import atexit
@@ -170,10 +176,11 @@ def _remove_log_callback_at_exit():
 # ---------------------------------------------------------------------------------------------
 # Distributions and direct properties (porebed.distribution), approximation functions
 # (porebed.fitting), closures and tortuosity correlations (porebed.closures), beds and the
-# Radius Expansion Method (porebed.beds)
+# Radius Expansion Method (porebed.beds), geometric tortuosity by the Path Tracking Method
+# (porebed.ptm; porebed.tortuosity is the correlation function of porebed.closures)
 # ---------------------------------------------------------------------------------------------
 
-from . import beds, closures, distribution, fitting  # noqa: E402
+from . import beds, closures, distribution, fitting, ptm  # noqa: E402
 from .distribution import (Distribution, Moments, direct_properties,  # noqa: E402,F401
                            direct_property_keys, direct_property_units)
 from .fitting import (MODEL_COUNT, Fit, ModelInfo, fit_models,  # noqa: E402,F401
@@ -185,9 +192,12 @@ from .closures import (Coefficients, TortuosityCorrelation, closure_coefficients
                        tortuosity, tortuosity_correlations)
 from .beds import (Bed, bed_property_keys, bed_property_units, rem_option_defaults,  # noqa: E402,F401
                    rem_option_keys, rem_report_keys)
+from .ptm import (TortuosityResult, path_status_name, ptm_option_defaults,  # noqa: E402,F401
+                  ptm_option_keys, ptm_summary_keys, ptm_summary_units, ptm_variants,
+                  tortuosity_grid)
 
 __all__ = sorted(set(_constant_names) | set(distribution.__all__) | set(fitting.__all__)
-                 | set(closures.__all__) | set(beds.__all__) | {
+                 | set(closures.__all__) | set(beds.__all__) | set(_ptm.__all__) | {
     "Error", "VersionInfo", "HEADER_VERSION",
     "version", "version_string", "abi_version", "build_info", "status_name", "status_string",
     "last_error", "clear_error", "set_log_callback",

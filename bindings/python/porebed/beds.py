@@ -430,6 +430,17 @@ class Bed(OwnedHandle):
             raise Error(status, message, report=result)
         raise Error(status, message)
 
+    # -- geometric tortuosity (porebed.tortuosity_grid) --------------------------------------
+
+    def tortuosity(self, nx=100, ny=100, variant="S0", axis="z", options=None, progress=None,
+                   polylines=False):
+        """Geometric tortuosity of this bed by the Path Tracking Method on a regular grid of
+        nx x ny start points: porebed.tortuosity_grid(self, ...), which documents the
+        arguments; returns a porebed.TortuosityResult (tau_map[i, j], summary, paths(), ...).
+        """
+        from .ptm import tortuosity_grid  # (that module imports this one)
+        return tortuosity_grid(self, nx, ny, variant, axis, options, progress, polylines)
+
     def __repr__(self):
         if self.closed:
             return "<porebed.Bed (closed)>"

@@ -965,10 +965,13 @@ typedef struct pb_ptm_result_s pb_ptm_result;
  *                  (::PB_ERR_CANCELLED, nothing is written)
  * @param map_capacity  length of @p tau_map, >= nx * ny (ignored when tau_map is NULL)
  * @param tau_map   NULL, or receives tau of start point (i, j) at [i + nx * j] (i fastest: an
- *                  (nx, ny) Fortran array), NaN where the path failed
+ *                  (nx, ny) Fortran array), NaN where the path failed. i and j run along the
+ *                  lateral axes (x, y) for paths along z, (y, z) along x and (z, x) along y (a
+ *                  cyclic permutation, so the frame stays right-handed).
  * @param summary_capacity  length of @p summary, >= PB_PTM_SUMMARY_COUNT (ignored when NULL)
  * @param summary   NULL, or receives the ::pb_ptm_summary_value values
- * @param result    NULL, or receives a result handle (destroy with pb_ptm_result_destroy())
+ * @param result    NULL, or receives a result handle (destroy with pb_ptm_result_destroy());
+ *                  set to NULL when the call fails
  */
 PB_API pb_status pb_tortuosity_grid(const pb_bed* bed, int32_t nx, int32_t ny, const pb_ptm_options* options,
                                     pb_progress_fn progress, void* user, int64_t map_capacity,
@@ -980,12 +983,13 @@ PB_API void pb_ptm_result_destroy(pb_ptm_result* result);
 
 /**
  * Size of a result. Any out-pointer may be NULL.
- * @param distinct_paths  number of distinct paths traced (start points on one first triangle
- *                        share a path)
+ * @param traced_paths    number of distinct paths traced, ok or failed (start points on one
+ *                        first triangle share a path; the summary's distinct_paths counts the
+ *                        ok ones)
  * @param has_polylines   1 when the run kept the points of every path ("polylines" = 1)
  */
 PB_API pb_status pb_ptm_result_info(const pb_ptm_result* result, int32_t* nx, int32_t* ny,
-                                    int64_t* distinct_paths, int32_t* has_polylines);
+                                    int64_t* traced_paths, int32_t* has_polylines);
 
 /** The tau map again (as pb_tortuosity_grid() wrote it); capacity >= nx * ny. */
 PB_API pb_status pb_ptm_result_get_map(const pb_ptm_result* result, int64_t capacity, double* tau_map);
@@ -1012,16 +1016,18 @@ PB_API pb_status pb_ptm_result_get_paths(const pb_ptm_result* result, int64_t ca
 
 /**
  * Points of the path from start point @p start (0..nx*ny-1): query-then-fill. *n_points
- * receives the number of points; @p points (3 per point, x y z [m]) may be NULL to query only,
- * otherwise @p capacity (in points) must be >= *n_points.
+ * receives the number of points - also with ::PB_ERR_BUFFER_TOO_SMALL, so that one call tells
+ * the size; @p points (3 doubles per point, x y z [m]) may be NULL to query only, otherwise
+ * @p capacity, counted in points (not doubles), must be >= *n_points.
  * @return ::PB_ERR_UNSUPPORTED unless the run kept polylines ("polylines" = 1)
  */
 PB_API pb_status pb_ptm_result_get_polyline(const pb_ptm_result* result, int64_t start, int64_t capacity,
                                             double* points, int64_t* n_points);
 
 /**
- * Write the tau map as CSV: one row per start point "i,j,x,y,z,tau,status,path_id" (start point
- * coordinates in bed coordinates [m]; tau is nan for a failed path). Atomic.
+ * Write the tau map as CSV: a "# porebed tortuosity map: ..." comment line, the header
+ * "i,j,x,y,z,tau,status,path_id", then one row per start point (i, j 0-based; x, y, z the start
+ * point on the bottom plane in bed coordinates [m]; tau "nan" for a failed path). Atomic.
  */
 PB_API pb_status pb_ptm_result_write_map_csv(const pb_ptm_result* result, const char* path);
 

@@ -1184,6 +1184,467 @@ class GenerateTest(unittest.TestCase):
 
 
 # ---------------------------------------------------------------------------------------------
+# Geometric tortuosity by the Path Tracking Method on a regular grid. The bed: a 6 x 6 x 10
+# simple cubic lattice of spheres of radius 1 mm at spacing 2 mm, each centre displaced by
+# 5e-5 m (sin 1.3 i, sin 2.1 i, sin 0.7 i), i = 1, 2, ... running with x fastest, so that no
+# two candidates tie; `porebed tortuosity --grid 7x5` gives 35 ok paths, tau_mean 1.228790599.
+# ---------------------------------------------------------------------------------------------
+
+PTM_NX, PTM_NY = 7, 5          # nx != ny, so that a transposed map cannot pass
+PTM_TAU_MEAN = 1.228790599     # porebed tortuosity --grid 7x5, rule set S0, axis z
+
+
+def lattice_arrays():
+    centers, index = [], 0
+    for k in range(10):
+        for j in range(6):
+            for i in range(6):
+                index += 1
+                centers.append([1e-3 + 2e-3 * i + 5e-5 * math.sin(1.3 * index),
+                                1e-3 + 2e-3 * j + 5e-5 * math.sin(2.1 * index),
+                                1e-3 + 2e-3 * k + 5e-5 * math.sin(0.7 * index)])
+    return np.array(centers), np.full(len(centers), 1e-3)
+
+
+def lattice_bed():
+    centers, radii = lattice_arrays()
+    return porebed.Bed.from_arrays(centers, radii, (12e-3, 12e-3, 20e-3))
+
+
+def _nan_equal(a, b):
+    return np.array_equal(np.asarray(a), np.asarray(b), equal_nan=True)
+
+
+def _map_csv(result):
+    """The rows of result.write_map_csv() as a dict (i, j) -> (x, y, z, tau, status, path_id)."""
+    with tempfile.TemporaryDirectory() as folder:
+        path = os.path.join(folder, "map.csv")
+        result.write_map_csv(path)
+        with open(path, encoding="utf-8") as f:
+            lines = [line.rstrip("\n") for line in f if not line.startswith("#")]
+    assert lines[0] == "i,j,x,y,z,tau,status,path_id", lines[0]
+    rows = {}
+    for line in lines[1:]:
+        i, j, x, y, z, tau, status, path_id = line.split(",")
+        rows[int(i), int(j)] = (float(x), float(y), float(z), float(tau), int(status),
+                                int(path_id))
+    return rows
+
+
+class TortuosityTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.bed = lattice_bed()
+        cls.centers, cls.radii = lattice_arrays()
+        cls.calls = []
+        cls.result = cls.bed.tortuosity(PTM_NX, PTM_NY, options={"threads": 1},
+                                        progress=lambda f, s: cls.calls.append((f, s)))
+        cls.traced = porebed.tortuosity_grid(cls.bed, PTM_NX, PTM_NY, polylines=True)
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.result.close()
+        cls.traced.close()
+        cls.bed.close()
+
+    def test_lists(self):
+        self.assertEqual(list(porebed.ptm_variants()), ["S0", "S2", "S4", "V3"])
+        keys = porebed.ptm_summary_keys()
+        self.assertEqual(len(keys), porebed.PB_PTM_SUMMARY_COUNT)
+        self.assertEqual(len(keys), capi.pb_ptm_summary_value_count())
+        self.assertEqual(keys[porebed.PB_PTM_TAU_MEAN], "tau_mean")
+        self.assertEqual(keys[porebed.PTM_DISTINCT_PATHS], "distinct_paths")
+        self.assertEqual(keys[porebed.PTM_THREADS], "threads")
+        self.assertEqual(list(self.result.summary), list(keys))
+        units = porebed.ptm_summary_units()
+        self.assertEqual(list(units), list(keys))
+        self.assertEqual((units["tau_mean"], units["length_mean"], units["z_top"]), ("1", "m", "m"))
+        option_keys = porebed.ptm_option_keys()
+        self.assertEqual(len(option_keys), capi.pb_ptm_option_count())
+        for key in ("axis", "margin", "vertical_start", "particle_choice", "ideal_location",
+                    "polylines", "threads", "core_fraction", "step_guard"):
+            self.assertIn(key, option_keys)
+        defaults = porebed.ptm_option_defaults()
+        self.assertEqual(list(defaults), list(option_keys))
+        self.assertEqual((defaults["axis"], defaults["polylines"], defaults["threads"],
+                          defaults["vertical_start"], defaults["margin"]),
+                         (float(porebed.AXIS_Z), 0.0, 0.0, 1.0, 0.0))
+        self.assertEqual(porebed.path_status_name(porebed.PATH_OK), "ok")
+        self.assertEqual(porebed.path_status_name(porebed.PATH_STEP_GUARD), "step_guard")
+        # the submodule does not shadow the tortuosity-porosity correlation function
+        self.assertTrue(callable(porebed.tortuosity))
+        self.assertIsInstance(porebed.tortuosity("weissberg", 0.4), float)
+        self.assertIs(sys.modules["porebed.ptm"].TortuosityResult, porebed.TortuosityResult)
+        self.assertIn("tortuosity_grid", porebed.__all__)
+        self.assertIn("TortuosityResult", porebed.__all__)
+
+    def test_reference_values(self):
+        r = self.result
+        self.assertEqual((r.nx, r.ny), (PTM_NX, PTM_NY))
+        self.assertEqual((r.paths_ok, r.paths_failed, r.distinct_paths), (35, 0, 35))
+        self.assertEqual(r.traced_paths, 35)
+        self.assertLess(abs(r.tau_mean - PTM_TAU_MEAN), 1e-8)
+        s = r.summary
+        for value in s.values():
+            self.assertIsInstance(value, float)
+        self.assertEqual(s["paths"], PTM_NX * PTM_NY)
+        self.assertEqual(s["threads"], 1.0)
+        self.assertEqual((r.tau_sd, r.tau_min, r.tau_max, r.tau_median, r.tau_core_mean,
+                          r.tau_core_sd), (s["tau_sd"], s["tau_min"], s["tau_max"],
+                                           s["tau_median"], s["tau_core_mean"], s["tau_core_sd"]))
+        self.assertAlmostEqual(s["tau_factor"], r.tau_mean ** 2, delta=1e-14)
+        self.assertTrue(1 < r.tau_min <= r.tau_median <= r.tau_max < 1.5)
+        z = self.centers[:, 2]
+        self.assertEqual(s["z_bottom"], np.min(z - self.radii))
+        self.assertEqual(s["z_top"], np.max(z + self.radii))
+        self.assertAlmostEqual(s["depth"], s["z_top"] - s["z_bottom"], delta=1e-15)
+        self.assertAlmostEqual(s["length_mean"] / s["depth"], r.tau_mean, delta=1e-12)
+        self.assertEqual((r.variant, r.axis, r.has_polylines), ("S0", "z", False))
+        self.assertEqual(r.options["threads"], 1.0)
+        self.assertIn("7 x 5", repr(r))
+        # the summary is a copy
+        r.summary["tau_mean"] = 0.0
+        self.assertEqual(r.summary["tau_mean"], r.tau_mean)
+
+    def test_map_layout(self):
+        r = self.result
+        tau = r.tau_map
+        self.assertEqual(tau.shape, (PTM_NX, PTM_NY))
+        self.assertEqual(tau.dtype, np.float64)
+        self.assertFalse(tau.flags.writeable)
+        self.assertIs(r.tau_map, tau)
+        # against the raw C API: map[i + nx * j], from pb_tortuosity_grid and from the handle
+        flat, summary = np.full(PTM_NX * PTM_NY + 2, -1.0), np.zeros(porebed.PB_PTM_SUMMARY_COUNT)
+        with self.bed._borrow() as bed_handle:
+            status, handle = capi.pb_tortuosity_grid(bed_handle, PTM_NX, PTM_NY, None, None,
+                                                     flat, summary)
+        self.assertEqual(status, capi.PB_OK)
+        try:
+            self.assertEqual(list(flat[-2:]), [-1.0, -1.0])  # nothing beyond nx * ny
+            again = np.zeros(PTM_NX * PTM_NY)
+            self.assertEqual(capi.pb_ptm_result_get_map(handle, again), 0)
+            np.testing.assert_array_equal(again, flat[:-2])
+            self.assertEqual(capi.pb_ptm_result_info(handle), (0, PTM_NX, PTM_NY, 35, 0))
+        finally:
+            capi.pb_ptm_result_destroy(handle)
+        self.assertEqual(summary[porebed.PB_PTM_TAU_MEAN], r.tau_mean)
+        for i in range(PTM_NX):
+            for j in range(PTM_NY):
+                self.assertEqual(tau[i, j], flat[i + PTM_NX * j], (i, j))
+        # per start point records in the same order; flat=True in the C order
+        paths = r.paths()
+        np.testing.assert_array_equal(paths["tau"], tau)
+        self.assertEqual(paths["status"].shape, (PTM_NX, PTM_NY))
+        self.assertEqual(paths["triangles"].shape, (PTM_NX, PTM_NY, 3))
+        flat_paths = r.paths(flat=True)
+        np.testing.assert_array_equal(flat_paths["tau"], flat[:-2])
+        self.assertEqual(flat_paths["start_points"].shape, (PTM_NX * PTM_NY, 3))
+        for i, j in ((0, 0), (6, 0), (0, 4), (3, 2), (6, 4)):
+            s = i + PTM_NX * j
+            for key, value in paths.items():
+                np.testing.assert_array_equal(value[i, j], flat_paths[key][s], key)
+        # S0 paths start on the bottom plane (below their first gravity centre) and end on the
+        # top plane; that i runs along x and j along y is checked against the CSV in test_files
+        np.testing.assert_array_equal(paths["start_points"][:, :, 2], r.summary["z_bottom"])
+        np.testing.assert_array_equal(paths["end_points"][:, :, 2], r.summary["z_top"])
+
+    def test_tau_mean_is_nanmean(self):
+        r = self.result
+        self.assertLessEqual(abs(r.tau_mean - np.nanmean(r.tau_map)), 1e-12)
+        # with failed paths: NaN exactly where the status is not ok
+        with self.bed.tortuosity(PTM_NX, PTM_NY, options={"step_guard": 0.9}) as failing:
+            tau, status = failing.tau_map, failing.paths()["status"]
+            self.assertGreater(failing.paths_failed, 0)
+            self.assertGreater(failing.paths_ok, 0)
+            self.assertEqual(failing.paths_ok + failing.paths_failed, PTM_NX * PTM_NY)
+            np.testing.assert_array_equal(np.isnan(tau), status != porebed.PATH_OK)
+            self.assertEqual(int(np.sum(status == porebed.PATH_STEP_GUARD)),
+                             failing.summary["failed_step_guard"])
+            self.assertLessEqual(abs(failing.tau_mean - np.nanmean(tau)), 1e-12)
+            self.assertLess(failing.distinct_paths, failing.traced_paths)
+
+    def test_same_result_any_thread_count(self):
+        with self.bed.tortuosity(PTM_NX, PTM_NY, options={"threads": 2}) as two:
+            self.assertEqual(two.summary["threads"], 2.0)
+            np.testing.assert_array_equal(two.tau_map, self.result.tau_map)  # bit for bit
+            for key, value in two.summary.items():
+                if key != "threads":
+                    self.assertTrue(_nan_equal(value, self.result.summary[key]), key)
+            mine, theirs = two.paths(), self.result.paths()
+            for key in mine:
+                np.testing.assert_array_equal(mine[key], theirs[key], key)
+
+    def test_polylines(self):
+        r = self.traced
+        self.assertTrue(r.has_polylines)
+        paths, s = r.paths(), r.summary
+        np.testing.assert_array_equal(r.tau_map, self.result.tau_map)  # polylines change nothing
+        for i in range(PTM_NX):
+            for j in range(PTM_NY):
+                line = r.polyline(i, j)
+                self.assertEqual((line.ndim, line.shape[1]), (2, 3))
+                self.assertGreater(line.shape[0], 2)
+                self.assertEqual(paths["status"][i, j], porebed.PATH_OK)
+                self.assertEqual(line[0, 2], s["z_bottom"])   # starts on the bottom plane
+                self.assertEqual(line[-1, 2], s["z_top"])     # ends on the top plane
+                np.testing.assert_array_equal(line[0], paths["start_points"][i, j])
+                np.testing.assert_array_equal(line[-1], paths["end_points"][i, j])
+                length = np.sum(np.linalg.norm(np.diff(line, axis=0), axis=1))
+                self.assertAlmostEqual(length, paths["length"][i, j], delta=1e-14)
+                self.assertAlmostEqual(paths["tau"][i, j], length / s["depth"], delta=1e-12)
+                self.assertTrue(np.all(np.diff(line[:, 2]) >= 0))
+        # the start point (i, j) itself: first point of line (2, 3) is above that grid cell
+        start = r.polyline(2, 3)[0]
+        self.assertTrue(start[0] < r.polyline(3, 3)[0][0] and start[1] < r.polyline(2, 4)[0][1])
+        # without polylines
+        with self.assertRaises(porebed.Error) as caught:
+            self.result.polyline(0, 0)
+        self.assertEqual(caught.exception.status, porebed.PB_ERR_UNSUPPORTED)
+        self.assertIn("polylines", caught.exception.message)
+        with self.assertRaises(porebed.Error) as caught:
+            r.polyline(PTM_NX, 0)
+        self.assertEqual(caught.exception.status_name, "PB_ERR_OUT_OF_RANGE")
+        self.assertIn("i = 7", caught.exception.message)
+
+    def test_start_failures(self):
+        with self.bed.tortuosity(3, 2, options={"degenerate_tolerance": 0.9},
+                                 polylines=True) as r:
+            self.assertEqual(r.paths_ok, 0)
+            self.assertEqual(r.summary["failed_start"], 6)
+            self.assertTrue(np.all(np.isnan(r.tau_map)))
+            self.assertTrue(math.isnan(r.tau_mean))
+            paths = r.paths()
+            np.testing.assert_array_equal(paths["path_id"], -1)
+            np.testing.assert_array_equal(paths["triangles"], -1)
+            np.testing.assert_array_equal(paths["status"], porebed.PATH_START_FAILURE)
+            np.testing.assert_array_equal(paths["start_points"], paths["end_points"])
+            self.assertEqual(r.polyline(1, 1).shape, (0, 3))
+
+    def test_variants_and_axes(self):
+        taus = {}
+        for variant in porebed.ptm_variants():
+            with self.bed.tortuosity(PTM_NX, PTM_NY, variant=variant) as r:
+                self.assertEqual(r.variant, variant)
+                self.assertEqual(r.paths_ok, 35)
+                taus[variant] = r.tau_mean
+        self.assertEqual(taus["S0"], self.result.tau_mean)
+        self.assertNotEqual(taus["S2"], taus["S0"])
+        self.assertNotEqual(taus["V3"], taus["S0"])
+        # options override the variant's rule options
+        with self.bed.tortuosity(PTM_NX, PTM_NY, variant="S0",
+                                 options={"vertical_start": 0}) as r:
+            self.assertEqual(r.variant, "S2")
+            self.assertEqual(r.tau_mean, taus["S2"])
+        with self.bed.tortuosity(3, 3, options={"vertical_start": 0, "particle_choice": 1}) as r:
+            self.assertEqual(r.variant, "custom")
+        for axis, column in (("x", 0), ("y", 1), (porebed.AXIS_X, 0)):
+            with self.bed.tortuosity(PTM_NX, PTM_NY, axis=axis) as r:
+                self.assertEqual(r.axis, "xyz"[column])
+                self.assertEqual(r.options["axis"], float(column))
+                self.assertEqual(r.summary["z_bottom"], np.min(self.centers[:, column] - 1e-3))
+                self.assertEqual(r.paths_ok, 35)
+                paths = r.paths()
+                np.testing.assert_array_equal(paths["start_points"][:, :, column],
+                                              r.summary["z_bottom"])
+        with self.bed.tortuosity(PTM_NX, PTM_NY, options={"axis": 0}) as r:  # options win
+            self.assertEqual(r.axis, "x")
+        # the lateral axes of i and j: (x, y) along z, (y, z) along x, (z, x) along y
+        for axis, (along_i, along_j) in (("z", (0, 1)), ("x", (1, 2)), ("y", (2, 0))):
+            with self.bed.tortuosity(PTM_NX, PTM_NY, axis=axis) as r:
+                grid = _map_csv(r)
+                start = np.array([[grid[i, j][:3] for j in range(PTM_NY)]
+                                  for i in range(PTM_NX)])
+                self.assertTrue(np.all(np.diff(start[:, :, along_i], axis=0) > 0), axis)
+                self.assertTrue(np.all(np.diff(start[:, :, along_j], axis=1) > 0), axis)
+                np.testing.assert_array_equal(np.diff(start[:, :, along_i], axis=1), 0)
+                np.testing.assert_array_equal(np.diff(start[:, :, along_j], axis=0), 0)
+        # a margin moves the grid inwards
+        with self.bed.tortuosity(PTM_NX, PTM_NY, options={"margin": 2e-3}) as r:
+            inner, outer = _map_csv(r), _map_csv(self.result)
+            self.assertAlmostEqual(inner[0, 0][0] - outer[0, 0][0],
+                                   2e-3 * (1 - 1 / PTM_NX), delta=1e-15)
+
+    def test_files(self):
+        with tempfile.TemporaryDirectory() as folder:
+            csv_path = os.path.join(folder, "map.csv")
+            self.result.write_map_csv(csv_path)
+            svg_path = pathlib.Path(folder) / "map.svg"
+            self.result.write_heatmap_svg(svg_path)  # os.PathLike
+            vtk_path = os.fsencode(os.path.join(folder, "paths.vtk"))
+            self.traced.write_paths_vtk(vtk_path)  # bytes
+            with open(csv_path, encoding="utf-8") as f:
+                lines = [line.rstrip("\n") for line in f if not line.startswith("#")]
+            self.assertEqual(lines[0], "i,j,x,y,z,tau,status,path_id")
+            rows = [line.split(",") for line in lines[1:]]
+            self.assertEqual(len(rows), PTM_NX * PTM_NY)
+            paths = self.result.paths()
+            for row in rows:
+                i, j = int(row[0]), int(row[1])
+                self.assertEqual(float(row[5]), self.result.tau_map[i, j])
+                self.assertEqual(int(row[6]), paths["status"][i, j])
+                self.assertEqual(int(row[7]), paths["path_id"][i, j])
+            self.assertEqual({(int(r[0]), int(r[1])) for r in rows},
+                             {(i, j) for i in range(PTM_NX) for j in range(PTM_NY)})
+            # the cell-centred grid: x grows with i (step width / nx), y with j, z = z_bottom
+            grid = _map_csv(self.result)
+            x = np.array([[grid[i, j][0] for j in range(PTM_NY)] for i in range(PTM_NX)])
+            y = np.array([[grid[i, j][1] for j in range(PTM_NY)] for i in range(PTM_NX)])
+            x_min = np.min(self.centers[:, 0] - 1e-3)
+            width = np.max(self.centers[:, 0] + 1e-3) - x_min
+            np.testing.assert_allclose(x, x_min + (np.arange(PTM_NX)[:, None] + 0.5)
+                                       * width / PTM_NX + 0 * y, rtol=0, atol=1e-15)
+            self.assertTrue(np.all(np.diff(y, axis=1) > 0))
+            np.testing.assert_array_equal(np.diff(y, axis=0), 0)
+            self.assertEqual({row[2] for row in grid.values()}, {self.result.summary["z_bottom"]})
+            svg = svg_path.read_text(encoding="utf-8")
+            self.assertIn("<svg", svg)
+            self.assertTrue(svg.rstrip().endswith("</svg>"))
+            with open(vtk_path, encoding="ascii") as f:
+                vtk = f.read()
+            self.assertTrue(vtk.startswith("# vtk DataFile"), vtk[:40])
+            self.assertIn("LINES", vtk)
+            self.assertIn("tau", vtk)
+            self.assertIn("starts", vtk)
+            with self.assertRaises(porebed.Error) as caught:
+                self.result.write_paths_vtk(os.path.join(folder, "none.vtk"))
+            self.assertEqual(caught.exception.status_name, "PB_ERR_UNSUPPORTED")
+            self.assertEqual(sorted(os.listdir(folder)), ["map.csv", "map.svg", "paths.vtk"])
+
+    def test_progress(self):
+        fractions = [f for f, _ in self.calls]
+        self.assertGreater(len(fractions), 1)
+        self.assertEqual(fractions, sorted(fractions))
+        self.assertTrue(all(0 <= f <= 1 for f in fractions), fractions)
+        self.assertLessEqual({s for _, s in self.calls}, {"start points", "paths", "done"})
+        self.assertEqual(self.calls[-1], (1.0, "done"))
+        # a true return value cancels
+        seen = []
+        with self.assertRaises(porebed.Error) as caught:
+            self.bed.tortuosity(PTM_NX, PTM_NY, progress=lambda f, s: seen.append(s) or True)
+        self.assertEqual(caught.exception.status, porebed.PB_ERR_CANCELLED)
+        self.assertIn("cancel", caught.exception.message)
+        self.assertEqual(len(seen), 1)
+        # so does a truthy non-bool, and a late cancel on "done"
+        with self.assertRaises(porebed.Error) as caught:
+            self.bed.tortuosity(PTM_NX, PTM_NY, progress=lambda f, s: 1 if s == "done" else None)
+        self.assertEqual(caught.exception.status_name, "PB_ERR_CANCELLED")
+
+        # an exception propagates (and cancels)
+        class Stop(Exception):
+            pass
+
+        calls = []
+
+        def fail(fraction, stage):
+            calls.append(stage)
+            raise Stop("from the progress callable")
+
+        with self.assertRaises(Stop):
+            self.bed.tortuosity(PTM_NX, PTM_NY, progress=fail)
+        self.assertEqual(len(calls), 1)
+        # the bed can be read from the callable; generate() on it is refused meanwhile
+        read = []
+        with self.bed.tortuosity(3, 3, progress=lambda f, s: read.append(self.bed.n)) as r:
+            self.assertEqual(r.paths_ok, 9)
+        self.assertEqual(set(read), {360})
+        with self.assertRaises(porebed.Error) as caught:
+            self.bed.tortuosity(3, 3, progress=lambda f, s: self.bed.generate(0.45))
+        self.assertEqual(caught.exception.status_name, "PB_ERR_INVALID_HANDLE")
+        np.testing.assert_array_equal(self.bed.centers, self.centers)
+        self.assertFalse(self.bed._generating)
+
+    def test_lifetime_and_low_level(self):
+        with self.assertRaises(TypeError):
+            porebed.TortuosityResult()
+        with self.assertRaises(TypeError):
+            pickle.dumps(self.result)
+        self.assertIs(copy.copy(self.result), self.result)
+        r = self.bed.tortuosity(2, 2)
+        tau = r.tau_map
+        with r:
+            pass
+        self.assertTrue(r.closed)
+        self.assertIn("closed", repr(r))
+        self.assertEqual(tau.shape, (2, 2))  # the map stays readable
+        for call in (r.paths, lambda: r.polyline(0, 0),
+                     lambda: r.write_map_csv(os.path.join(_BAD_FOLDER.name, "closed.csv"))):
+            with self.assertRaises(porebed.Error) as caught:
+                call()
+            self.assertEqual(caught.exception.status_name, "PB_ERR_NULL_POINTER")
+            self.assertIn("result", caught.exception.message)
+        for _ in range(20):
+            self.bed.tortuosity(2, 2)  # freed by __del__
+        gc.collect()
+        # options handles
+        status, options = capi.pb_ptm_options_create()
+        self.assertEqual(status, 0)
+        try:
+            self.assertEqual(capi.pb_ptm_options_variant(options), "S0")
+            self.assertEqual(capi.pb_ptm_options_set_variant(options, "V3"), 0)
+            self.assertEqual(capi.pb_ptm_options_variant(options), "V3")
+            self.assertEqual(capi.pb_ptm_options_get(options, "ideal_location"), (0, 1.0))
+            self.assertEqual(capi.pb_ptm_options_set(options, "ideal_location", 0), 0)
+            self.assertEqual(capi.pb_ptm_options_variant(options), "S0")
+            self.assertEqual(capi.pb_ptm_options_set(options, "polylines", 1), 0)
+            self.assertEqual(capi.pb_ptm_options_get(options, "no_such_option"),
+                             (capi.PB_ERR_INVALID_ARGUMENT, None))
+            with self.bed._borrow() as bed_handle:
+                status, handle = capi.pb_tortuosity_grid(bed_handle, 3, 2, options, None, None,
+                                                         None)
+        finally:
+            capi.pb_ptm_options_destroy(options)
+        capi.pb_ptm_options_destroy(None)
+        self.assertEqual(status, 0)
+        try:
+            self.assertEqual(capi.pb_ptm_result_info(handle)[4], 1)
+            status, n = capi.pb_ptm_result_get_polyline(handle, 4, None)  # query
+            self.assertEqual(status, 0)
+            self.assertGreater(n, 2)
+            self.assertEqual(capi.pb_ptm_result_get_polyline(handle, 4, np.zeros(3 * n - 1)),
+                             (capi.PB_ERR_BUFFER_TOO_SMALL, n))  # capacity n - 1 points
+            points = np.zeros(3 * n + 3)
+            self.assertEqual(capi.pb_ptm_result_get_polyline(handle, 4, points), (0, n))
+            self.assertEqual(list(points[-3:]), [0.0, 0.0, 0.0])
+            summary = np.zeros(porebed.PB_PTM_SUMMARY_COUNT)
+            self.assertEqual(capi.pb_ptm_result_get_summary(handle, summary), 0)
+            self.assertEqual(summary[porebed.PB_PTM_PATHS], 6)
+            status_out = np.full(6, -7, np.int32)
+            steps = np.zeros(6, np.int64)
+            self.assertEqual(capi.pb_ptm_result_get_paths(handle, 6, status_out, None, None, None,
+                                                          steps, None, None, None), 0)
+            np.testing.assert_array_equal(status_out, porebed.PATH_OK)
+            self.assertTrue(np.all(steps > 0))
+        finally:
+            capi.pb_ptm_result_destroy(handle)
+        capi.pb_ptm_result_destroy(None)
+        self.assertEqual(capi.pb_ptm_variant_name(capi.pb_ptm_variant_count()), None)
+        self.assertEqual(capi.pb_ptm_option_key(-1), None)
+        self.assertEqual(capi.pb_ptm_summary_key(porebed.PB_PTM_SUMMARY_COUNT), None)
+        self.assertEqual(capi.pb_ptm_summary_unit(porebed.PB_PTM_LENGTH_MEAN), "m")
+
+    def test_gil_released_during_the_run(self):
+        counter = [0]
+        stop = threading.Event()
+
+        def spin():
+            while not stop.is_set():
+                counter[0] += 1
+
+        samples = []
+        worker = threading.Thread(target=spin)
+        worker.start()
+        try:
+            # 300 x 300 start points: "start points" reports every 65536, so several calls
+            with self.bed.tortuosity(300, 300, options={"threads": 1},
+                                     progress=lambda f, s: samples.append(counter[0])):
+                pass
+        finally:
+            stop.set()
+            worker.join()
+        self.assertTrue(any(b > a for a, b in zip(samples, samples[1:])), samples)
+
+
+# ---------------------------------------------------------------------------------------------
 # Bad-input matrix: each case must fail cleanly, with the documented status, a message naming
 # the argument, and no harm to the process or to other distributions.
 # ---------------------------------------------------------------------------------------------
@@ -1723,15 +2184,256 @@ BAD_BED_INPUTS = [
 ]
 
 
+# Geometric tortuosity (the Path Tracking Method on a regular grid)
+def _ptm(nx=3, ny=2, bed=None, **kwargs):
+    with lattice_bed() if bed is None else bed as b:
+        return porebed.tortuosity_grid(b, nx, ny, **kwargs)
+
+
+def _ptm_result(**kwargs):
+    with lattice_bed() as bed:
+        return bed.tortuosity(3, 2, **kwargs)
+
+
+def _closed_ptm_result():
+    result = _ptm_result()
+    result.close()
+    return result
+
+
+def _lattice_with_duplicate():
+    centers, radii = lattice_arrays()
+    centers[7] = centers[3]
+    return porebed.Bed.from_arrays(centers, radii, (12e-3, 12e-3, 20e-3))
+
+
+def _lattice_of(count):
+    centers, radii = lattice_arrays()
+    return porebed.Bed.from_arrays(centers[:count], radii[:count], (12e-3, 12e-3, 20e-3))
+
+
+def _with_lattice(function):
+    """Run function(handle) on a fresh low-level lattice bed; return its result."""
+    centers, radii = lattice_arrays()
+    status, handle = capi.pb_bed_create_from_arrays(np.ravel(centers), radii, 12e-3, 12e-3,
+                                                    20e-3, 0)
+    assert status == 0
+    try:
+        return function(handle)
+    finally:
+        capi.pb_bed_destroy(handle)
+
+
+def _with_ptm_result(function, polylines=0):
+    """Run function(result) on a fresh low-level 3 x 2 result of the lattice; return its result."""
+    def run(bed):
+        status, options = capi.pb_ptm_options_create()
+        assert status == 0
+        try:
+            assert capi.pb_ptm_options_set(options, "polylines", polylines) == 0
+            status, result = capi.pb_tortuosity_grid(bed, 3, 2, options, None, None, None)
+        finally:
+            capi.pb_ptm_options_destroy(options)
+        assert status == 0
+        try:
+            return function(result)
+        finally:
+            capi.pb_ptm_result_destroy(result)
+    return _with_lattice(run)
+
+
+def _with_ptm_options(function):
+    status, handle = capi.pb_ptm_options_create()
+    assert status == 0
+    try:
+        return function(handle)
+    finally:
+        capi.pb_ptm_options_destroy(handle)
+
+
+_NPTM = 6  # start points of _with_ptm_result
+BAD_PTM_INPUTS = [
+    # the grid
+    ("tortuosity nx = 0", lambda: _ptm(nx=0), (ERR, OOR, "nx = 0")),
+    ("tortuosity ny = 0", lambda: _ptm(ny=0), (ERR, OOR, "ny = 0")),
+    ("tortuosity nx = -3", lambda: _ptm(nx=-3), (ERR, OOR, "nx")),
+    ("tortuosity ny = 100001", lambda: _ptm(ny=100001), (ERR, OOR, "ny")),
+    ("tortuosity nx beyond int32", lambda: _ptm(nx=2 ** 40), (ERR, OOR, "nx")),
+    ("tortuosity nx not an integer", lambda: _ptm(nx=3.0), (TypeError, None, "nx")),
+    # the bed
+    ("tortuosity of 3 spheres", lambda: _ptm(bed=_lattice_of(3)), (ERR, INV, "bed has 3 spheres")),
+    ("tortuosity of an empty bed", lambda: _ptm(bed=E(1, 1, 1)), (ERR, INV, "bed has 0 spheres")),
+    ("tortuosity of a duplicate centre", lambda: _ptm(bed=_lattice_with_duplicate()),
+     (ERR, INV, "spheres 3 and 7 have the same centre")),
+    ("tortuosity of None", lambda: porebed.tortuosity_grid(None, 3, 2), (ERR, NUL, "bed")),
+    ("tortuosity of a closed bed", lambda: _closed_bed().tortuosity(3, 2), (ERR, NUL, "bed")),
+    ("tortuosity of a non-bed", lambda: porebed.tortuosity_grid(small_bed()[1], 3, 2),
+     (TypeError, None, "bed")),
+    # options, variant, axis
+    ("tortuosity unknown option key", lambda: _ptm(options={"no_such_option": 1.0}),
+     (ERR, INV, "no_such_option")),
+    ("tortuosity option NaN", lambda: _ptm(options={"margin": NAN}), (ERR, INV, "margin = NaN")),
+    ("tortuosity option inf", lambda: _ptm(options={"step_guard": INF}), (ERR, INV, "step_guard")),
+    ("tortuosity threads 5000", lambda: _ptm(options={"threads": 5000}), (ERR, OOR, "threads")),
+    ("tortuosity start_candidates 2", lambda: _ptm(options={"start_candidates": 2}),
+     (ERR, OOR, "start_candidates")),
+    ("tortuosity polylines 2", lambda: _ptm(options={"polylines": 2}), (ERR, OOR, "polylines")),
+    ("tortuosity margin too large", lambda: _ptm(options={"margin": 7e-3}), (ERR, OOR, "margin")),
+    ("tortuosity option value a string", lambda: _ptm(options={"margin": "0"}),
+     (TypeError, None, "margin")),
+    ("tortuosity option key not a str", lambda: _ptm(options={2: 1.0}), (TypeError, None, "key")),
+    ("tortuosity option key with NUL", lambda: _ptm(options={"margin\0": 1.0}), (ERR, INV, "key")),
+    ("tortuosity options not a dict", lambda: _ptm(options=[("margin", 0.0)]),
+     (TypeError, None, "options")),
+    ("tortuosity variant S9", lambda: _ptm(variant="S9"), (ERR, INV, 'variant = "S9"')),
+    ("tortuosity variant empty", lambda: _ptm(variant=""), (ERR, INV, "variant")),
+    ("tortuosity variant not a str", lambda: _ptm(variant=0), (TypeError, None, "variant")),
+    ("tortuosity variant with NUL", lambda: _ptm(variant="S0\0"), (ERR, INV, "variant")),
+    ("tortuosity axis w", lambda: _ptm(axis="w"), (ERR, INV, "axis = 'w'")),
+    ("tortuosity axis 3", lambda: _ptm(axis=3), (ERR, OOR, "axis = 3")),
+    ("tortuosity axis 1.5", lambda: _ptm(axis=1.5), (TypeError, None, "axis")),
+    ("tortuosity axis option 3", lambda: _ptm(options={"axis": 3}), (ERR, OOR, "axis")),
+    ("tortuosity progress not callable", lambda: _ptm(progress="no"),
+     (TypeError, None, "progress")),
+    # the result
+    ("polyline without polylines", lambda: _ptm_result().polyline(0, 0),
+     (ERR, UNSUPPORTED, "polylines")),
+    ("polyline i out of range", lambda: _ptm_result(polylines=True).polyline(3, 0),
+     (ERR, OOR, "i = 3")),
+    ("polyline j < 0", lambda: _ptm_result(polylines=True).polyline(0, -1), (ERR, OOR, "j = -1")),
+    ("polyline i not an integer", lambda: _ptm_result(polylines=True).polyline(0.5, 0),
+     (TypeError, None, "i")),
+    ("write_paths_vtk without polylines",
+     lambda: _ptm_result().write_paths_vtk(os.path.join(_BAD_FOLDER.name, "paths.vtk")),
+     (ERR, UNSUPPORTED, "polylines")),
+    ("write_map_csv unwritable path", lambda: _ptm_result().write_map_csv(_NO_FOLDER + "/m.csv"),
+     (ERR, IO, _NO_FOLDER + "/m.csv")),
+    ("write_heatmap_svg into a directory",
+     lambda: _ptm_result().write_heatmap_svg(_BAD_FOLDER.name), (ERR, IO, _BAD_FOLDER.name)),
+    ("write_map_csv empty path", lambda: _ptm_result().write_map_csv(""), (ERR, INV, "path")),
+    ("write_map_csv path None", lambda: _ptm_result().write_map_csv(None),
+     (TypeError, None, "path")),
+    ("write_heatmap_svg path with NUL", lambda: _ptm_result().write_heatmap_svg("m\0.svg"),
+     (ERR, INV, "path")),
+    ("paths of a closed result", lambda: _closed_ptm_result().paths(), (ERR, NUL, "result")),
+    ("write_map_csv of a closed result",
+     lambda: _closed_ptm_result().write_map_csv(os.path.join(_BAD_FOLDER.name, "c.csv")),
+     (ERR, NUL, "result")),
+    # low level
+    ("low-level tortuosity_grid(None)",
+     lambda: capi.pb_tortuosity_grid(None, 3, 2, None, None, None, None), (STATUS, NUL, "bed")),
+    ("low-level tortuosity_grid nx = 0",
+     lambda: _with_lattice(lambda b: capi.pb_tortuosity_grid(b, 0, 2, None, None, None, None)),
+     (STATUS, OOR, "nx")),
+    ("too-small map for pb_tortuosity_grid",
+     lambda: _with_lattice(lambda b: capi.pb_tortuosity_grid(b, 3, 2, None, None, np.zeros(5),
+                                                             None)),
+     (STATUS, SMALL, "map_capacity")),
+    ("too-small summary for pb_tortuosity_grid",
+     lambda: _with_lattice(lambda b: capi.pb_tortuosity_grid(b, 3, 2, None, None, None,
+                                                             np.zeros(3))),
+     (STATUS, SMALL, "summary_capacity")),
+    ("read-only map for pb_tortuosity_grid",
+     lambda: _with_lattice(lambda b: capi.pb_tortuosity_grid(b, 3, 2, None, None,
+                                                             _read_only_buffer(), None)),
+     (ValueError, None, "read-only")),
+    ("low-level tortuosity_grid progress not callable",
+     lambda: _with_lattice(lambda b: capi.pb_tortuosity_grid(b, 3, 2, None, 3, None, None)),
+     (TypeError, None, "progress")),
+    ("low-level tortuosity_grid cancelled",
+     lambda: _with_lattice(lambda b: capi.pb_tortuosity_grid(b, 3, 2, None, lambda f, s: True,
+                                                             None, None)),
+     (STATUS, "PB_ERR_CANCELLED", "cancelled")),
+    ("low-level ptm options_set unknown key",
+     lambda: _with_ptm_options(lambda o: capi.pb_ptm_options_set(o, "no_such_option", 1.0)),
+     (STATUS, INV, "no_such_option")),
+    ("low-level ptm options_get unknown key",
+     lambda: _with_ptm_options(lambda o: capi.pb_ptm_options_get(o, "no_such_option")),
+     (STATUS, INV, "no_such_option")),
+    ("low-level ptm options_set(None)", lambda: capi.pb_ptm_options_set(None, "margin", 0.0),
+     (STATUS, NUL, "options")),
+    ("low-level ptm options_set NULL key",
+     lambda: _with_ptm_options(lambda o: capi.pb_ptm_options_set(o, None, 1.0)),
+     (STATUS, NUL, "key")),
+    ("low-level ptm options_set_variant S9",
+     lambda: _with_ptm_options(lambda o: capi.pb_ptm_options_set_variant(o, "S9")),
+     (STATUS, INV, "variant")),
+    ("low-level ptm options_set_variant NULL",
+     lambda: _with_ptm_options(lambda o: capi.pb_ptm_options_set_variant(o, None)),
+     (STATUS, NUL, "variant")),
+    ("low-level ptm_result_info(None)", lambda: capi.pb_ptm_result_info(None),
+     (STATUS, NUL, "result")),
+    ("low-level ptm_result_get_map(None)",
+     lambda: capi.pb_ptm_result_get_map(None, np.zeros(6)), (STATUS, NUL, "result")),
+    ("too-small buffer for pb_ptm_result_get_map",
+     lambda: _with_ptm_result(lambda r: capi.pb_ptm_result_get_map(r, np.zeros(5))),
+     (STATUS, SMALL, "capacity")),
+    ("too-small buffer for pb_ptm_result_get_summary",
+     lambda: _with_ptm_result(lambda r: capi.pb_ptm_result_get_summary(r, np.zeros(4))),
+     (STATUS, SMALL, "capacity")),
+    ("too-small capacity for pb_ptm_result_get_paths",
+     lambda: _with_ptm_result(lambda r: capi.pb_ptm_result_get_paths(
+         r, _NPTM - 1, None, None, None, None, None, None, None, None)),
+     (STATUS, SMALL, "capacity")),
+    ("short array for pb_ptm_result_get_paths",
+     lambda: _with_ptm_result(lambda r: capi.pb_ptm_result_get_paths(
+         r, _NPTM, None, None, None, None, None, np.zeros(3 * _NPTM - 1, np.int64), None,
+         None)),
+     (ValueError, None, "triangles")),
+    ("wrong dtype for pb_ptm_result_get_paths",
+     lambda: _with_ptm_result(lambda r: capi.pb_ptm_result_get_paths(
+         r, _NPTM, np.zeros(_NPTM), None, None, None, None, None, None, None)),
+     (TypeError, None, "status must be a numpy int32 array")),
+    ("list for pb_ptm_result_get_paths",
+     lambda: _with_ptm_result(lambda r: capi.pb_ptm_result_get_paths(
+         r, _NPTM, None, None, [0.0] * _NPTM, None, None, None, None, None)),
+     (TypeError, None, "tau")),
+    ("read-only array for pb_ptm_result_get_paths",
+     lambda: _with_ptm_result(lambda r: capi.pb_ptm_result_get_paths(
+         r, _NPTM, None, None, None, _read_only_buffer(), None, None, None, None)),
+     (ValueError, None, "length is a read-only")),
+    ("2-D array for pb_ptm_result_get_paths",
+     lambda: _with_ptm_result(lambda r: capi.pb_ptm_result_get_paths(
+         r, _NPTM, None, None, None, None, None, None, np.zeros((_NPTM, 3)), None)),
+     (ValueError, None, "start_points must be a 1-D")),
+    ("low-level polyline without polylines",
+     lambda: _with_ptm_result(lambda r: capi.pb_ptm_result_get_polyline(r, 0, None)),
+     (STATUS, UNSUPPORTED, "polylines")),
+    ("low-level polyline start -1",
+     lambda: _with_ptm_result(lambda r: capi.pb_ptm_result_get_polyline(r, -1, None), 1),
+     (STATUS, OOR, "start")),
+    ("low-level polyline start = nx * ny",
+     lambda: _with_ptm_result(lambda r: capi.pb_ptm_result_get_polyline(r, _NPTM, None), 1),
+     (STATUS, OOR, "start")),
+    ("too-small buffer for pb_ptm_result_get_polyline",
+     lambda: _with_ptm_result(lambda r: capi.pb_ptm_result_get_polyline(r, 0, np.zeros(5)), 1),
+     (STATUS, SMALL, "capacity")),
+    ("read-only buffer for pb_ptm_result_get_polyline",
+     lambda: _with_ptm_result(lambda r: capi.pb_ptm_result_get_polyline(
+         r, 0, _read_only_buffer()), 1), (ValueError, None, "read-only")),
+    ("low-level write_map_csv NULL path",
+     lambda: _with_ptm_result(lambda r: capi.pb_ptm_result_write_map_csv(r, None)),
+     (STATUS, NUL, "path")),
+    ("low-level write_paths_vtk(None)",
+     lambda: capi.pb_ptm_result_write_paths_vtk(None, "p.vtk"), (STATUS, NUL, "result")),
+    ("low-level write_heatmap_svg path with NUL",
+     lambda: _with_ptm_result(lambda r: capi.pb_ptm_result_write_heatmap_svg(r, "m\0.svg")),
+     (ValueError, None, "null")),
+]
+
+
 class BadInputMatrixTest(unittest.TestCase):
     def test_bad_input_matrix(self):
         survivor = paper_gaussian()  # made before the matrix; must keep working throughout
         reference = porebed.direct_properties(survivor, POROSITY)
         reference_counts = survivor.counts
         survivor_bed, survivor_centers, survivor_radii = small_bed()
+        survivor_ptm = _ptm_result()
+        survivor_tau = survivor_ptm.tau_map.copy()
         for group, label, call, (kind, status, needle) in (
                 [("psd", *case) for case in BAD_INPUTS]
-                + [("bed", *case) for case in BAD_BED_INPUTS]):
+                + [("bed", *case) for case in BAD_BED_INPUTS]
+                + [("ptm", *case) for case in BAD_PTM_INPUTS]):
             with self.subTest(label):
                 porebed.clear_error()
                 if kind == ERR:
@@ -1763,23 +2465,25 @@ class BadInputMatrixTest(unittest.TestCase):
                 self.assertEqual(porebed.direct_properties(survivor, POROSITY), reference)
                 np.testing.assert_array_equal(survivor_bed.centers, survivor_centers)
                 np.testing.assert_array_equal(survivor_bed.radii, survivor_radii)
+                np.testing.assert_array_equal(survivor_ptm.paths()["tau"], survivor_tau)
                 _matrix_summary[group] += 1
         gc.collect()
         survivor.close()
         survivor_bed.close()
+        survivor_ptm.close()
 
 
-_matrix_summary = {"psd": 0, "bed": 0}
+_matrix_summary = {"psd": 0, "bed": 0, "ptm": 0}
 
 
 def tearDownModule():
     _BAD_FOLDER.cleanup()
     # Every case ran in this process; had one crashed it, nothing would be printed.
-    cases = _matrix_summary["psd"] + _matrix_summary["bed"]
+    cases = sum(_matrix_summary.values())
     if cases:
         print("\npython bad-input matrix: %d cases (%d distributions, fits and closures, %d beds "
-              "and the Radius Expansion Method), 0 crashes"
-              % (cases, _matrix_summary["psd"], _matrix_summary["bed"]))
+              "and the Radius Expansion Method, %d geometric tortuosity), 0 crashes"
+              % (cases, _matrix_summary["psd"], _matrix_summary["bed"], _matrix_summary["ptm"]))
 
 
 if __name__ == "__main__":
