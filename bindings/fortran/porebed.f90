@@ -16,24 +16,31 @@
 !> - **Arrays.** Outputs are assumed-shape arrays provided by the caller; their size is passed
 !>   to C as the capacity, so an array that is too small gives `PB_ERR_BUFFER_TOO_SMALL`.
 !>   Query sizes first with `pb_psd_info()`. Arrays may be non-contiguous (the compiler copies).
+!>   A tau map of an nx x ny tortuosity grid is a `tau(nx, ny)` array (C's `map[i + nx*j]`).
 !> - **Indices.** The index constants `PB_DIRECT_*`, `PB_FIT_STAT_*`, `PB_CLOSURE_*`,
-!>   `PB_BED_*` (bed properties) and `PB_REM_*` (REM report) are 1-based here (C index + 1),
-!>   so `values(PB_DIRECT_S0_CARMAN)` is the Carman specific surface, `values(PB_CLOSURE_D)`
-!>   the OpenFOAM d and `report(PB_REM_POROSITY)` the porosity a REM run reached; the key/unit
-!>   functions (`pb_direct_property_key(i)`, `pb_fit_statistic_key(i)`,
+!>   `PB_BED_*` (bed properties), `PB_REM_*` (REM report) and `PB_PTM_*` (tortuosity grid
+!>   summary) are 1-based here (C index + 1), so `values(PB_DIRECT_S0_CARMAN)` is the Carman
+!>   specific surface, `values(PB_CLOSURE_D)` the OpenFOAM d, `report(PB_REM_POROSITY)` the
+!>   porosity a REM run reached and `summary(PB_PTM_TAU_MEAN)` the mean geometric tortuosity;
+!>   the key/unit functions (`pb_direct_property_key(i)`, `pb_fit_statistic_key(i)`,
 !>   `pb_closure_value_key(i)`, `pb_bed_property_key(i)`, `pb_rem_report_key(i)`,
-!>   `pb_rem_option_key(i)`, ...) and the correlation index of
-!>   `pb_tortuosity_correlation_text/range` (1..count) are 1-based too. Values that are not
+!>   `pb_rem_option_key(i)`, `pb_ptm_summary_key(i)`, `pb_ptm_option_key(i)`,
+!>   `pb_ptm_variant_name(i)`, ...) and the correlation index of
+!>   `pb_tortuosity_correlation_text/range` (1..count) are 1-based too, and so are the start
+!>   points (i, j) of a tortuosity grid (1..nx, 1..ny) and the sphere and path indices
+!>   `pb_ptm_result_get_paths()` returns (0 for none, where C has -1). Values that are not
 !>   indices keep their C numbers: model numbers (1..6, `PB_MODEL_BEST` = 0), laws
-!>   (`PB_LAW_*`), statuses, the flag bits `PB_BED_PERIODIC_X/Y`, and the field selectors
-!>   `PB_CORRELATION_*`. Messages from the C library quote 0-based element (and sphere)
-!>   indices.
+!>   (`PB_LAW_*`), statuses (also the path statuses `PB_PATH_*`), the axes `PB_AXIS_*`, the
+!>   flag bits `PB_BED_PERIODIC_X/Y`, and the field selectors `PB_CORRELATION_*`. Messages
+!>   from the C library, and the files it writes, quote 0-based element (and sphere, start
+!>   point and path) indices.
 !> - **Strings.** Strings returned are `character(len=:), allocatable`. Input strings (zone
-!>   names, correlation keys, file paths, REM option keys) are passed to C as NUL-terminated
-!>   copies without their trailing blanks (`trim`), so blank-padded fixed-length variables
-!>   work; one containing `c_null_char` is refused.
-!> - **Handles.** `type(pb_psd)`, `type(pb_fit)`, `type(pb_bed)` and `type(pb_rem_options)`
-!>   hold an opaque C pointer; an unset handle has `ptr = c_null_ptr`. Handles are plain values
+!>   names, correlation keys, file paths, REM and PTM option keys, PTM rule set names) are
+!>   passed to C as NUL-terminated copies without their trailing blanks (`trim`), so
+!>   blank-padded fixed-length variables work; one containing `c_null_char` is refused.
+!> - **Handles.** `type(pb_psd)`, `type(pb_fit)`, `type(pb_bed)`, `type(pb_rem_options)`,
+!>   `type(pb_ptm_options)` and `type(pb_ptm_result)` hold an opaque C pointer; an unset
+!>   handle has `ptr = c_null_ptr`. Handles are plain values
 !>   (no finalizer): copying one copies the reference, and the matching `pb_*_destroy()` must
 !>   be called exactly once per created handle.
 !> - **Beds.** Sphere centres are exchanged as `centers(3, n)` arrays (`centers(:, i)` is
@@ -77,6 +84,19 @@
 !>   call pb_rem_options_destroy(options)
 !>   call pb_bed_destroy(bed)
 !> @endcode
+!> and the geometric tortuosity of a bed by the Path Tracking Method on a 100 x 100 grid:
+!> @code{.f90}
+!>   type(pb_ptm_options) :: ptm
+!>   type(pb_ptm_result) :: paths
+!>   real(c_double) :: tau(100, 100), summary(PB_PTM_SUMMARY_COUNT)
+!>   call pb_ptm_options_create(ptm, ierr)
+!>   call pb_ptm_options_set_variant(ptm, 'S4', ierr)
+!>   call pb_tortuosity_grid(bed, 100, 100, tau, summary, ptm, paths, ierr=ierr)
+!>   print *, 'tau', summary(PB_PTM_TAU_MEAN), ' at start point (1, 1):', tau(1, 1)
+!>   call pb_ptm_result_write_heatmap_svg(paths, 'tau.svg', ierr)
+!>   call pb_ptm_result_destroy(paths)
+!>   call pb_ptm_options_destroy(ptm)
+!> @endcode
 module porebed
   use, intrinsic :: iso_c_binding, only: c_ptr, c_funptr, c_null_ptr, c_null_funptr, c_char, &
                                          c_null_char, c_int32_t, c_int64_t, c_double, &
@@ -84,9 +104,10 @@ module porebed
   implicit none
   private
 
-  ! Status codes, log levels, rounding modes, flags, cumulative bases and the (1-based) indices
-  ! of the output arrays (direct properties, fit statistics, closure values, bed properties,
-  ! REM report), generated from capi/lists/*.txt. Do not edit between the markers.
+  ! Status codes, log levels, rounding modes, flags, cumulative bases, path statuses, axes and
+  ! the (1-based) indices of the output arrays (direct properties, fit statistics, closure
+  ! values, bed properties, REM report, PTM summary), generated from capi/lists/*.txt. Do not
+  ! edit between the markers.
 ! BEGIN GENERATED: constants (scripts/gen-lists)
   integer(c_int32_t), parameter, public :: PB_OK = 0
   integer(c_int32_t), parameter, public :: PB_ERR_INVALID_ARGUMENT = 1
@@ -288,6 +309,23 @@ module porebed
     type(c_ptr) :: ptr = c_null_ptr
   end type pb_rem_options
 
+  !> Handle of the options of `pb_tortuosity_grid()` (C `pb_ptm_options*`), set and read by
+  !> string key or as a named rule set. Unset when `ptr` is `c_null_ptr`. Create it with
+  !> `pb_ptm_options_create()` (every option at its documented default, rule set "S0", paths
+  !> along z) and release it with `pb_ptm_options_destroy()`. It may be read by several
+  !> threads at once.
+  type, public :: pb_ptm_options
+    type(c_ptr) :: ptr = c_null_ptr
+  end type pb_ptm_options
+
+  !> Handle of everything a tortuosity grid computed (C `pb_ptm_result*`): the tau map, the
+  !> summary, one record per start point, the paths' points (when kept) and the files. Unset
+  !> when `ptr` is `c_null_ptr`. Received from `pb_tortuosity_grid()` and released with
+  !> `pb_ptm_result_destroy()`. It is immutable and may be read by several threads.
+  type, public :: pb_ptm_result
+    type(c_ptr) :: ptr = c_null_ptr
+  end type pb_ptm_result
+
   !> The direct properties of a bed (`pb_direct_properties_t()`), one named component per
   !> entry of the `PB_DIRECT_*` list. Units in brackets.
   type, public :: pb_direct_t
@@ -321,13 +359,16 @@ module porebed
     end subroutine pb_log_callback
   end interface
 
-  !> Interface of a progress callback for `pb_rem_run()` (C `pb_progress_fn`). The procedure
-  !> must be `bind(C)`. `user` is the pointer given to `pb_rem_run()`, `fraction` the progress
-  !> in [0, 1], `stage` a NUL-terminated C string such as "growth" or "relaxation", valid only
-  !> during the call (convert it with `pb_c_string(stage)`). Return 0 to go on, any other value
-  !> to cancel the run (which then gives `PB_ERR_CANCELLED` and leaves the bed unchanged). It is
-  !> called on the thread that called `pb_rem_run()`, every few hundred DEM steps; it should not
-  !> stop the program.
+  !> Interface of a progress callback for `pb_rem_run()` and `pb_tortuosity_grid()` (C
+  !> `pb_progress_fn`). The procedure must be `bind(C)`. `user` is the pointer given to the
+  !> call, `fraction` the progress in [0, 1], `stage` a NUL-terminated C string such as
+  !> "growth" or "relaxation" (REM), "start points", "paths" or "done" (tortuosity grid), valid
+  !> only during the call (convert it with `pb_c_string(stage)`). Return 0 to go on, any other
+  !> value to cancel (which then gives `PB_ERR_CANCELLED`: a REM run leaves the bed unchanged, a
+  !> tortuosity grid writes nothing; the grid's last call, stage "done" at 1, comes when all is
+  !> computed and its result is ignored). It is called on the thread that made the call - every
+  !> few hundred DEM steps, or after each chunk of start points or paths - and should not stop
+  !> the program.
   abstract interface
     function pb_progress_callback(user, fraction, stage) bind(C) result(cancel)
       import :: c_ptr, c_double, c_int32_t
@@ -367,12 +408,24 @@ module porebed
   public :: pb_rem_options_create, pb_rem_options_destroy, pb_rem_options_set
   public :: pb_rem_options_get, pb_rem_option_count, pb_rem_option_key
   public :: pb_rem_run, pb_rem_report_value_count, pb_rem_report_key
+  public :: pb_ptm_options_create, pb_ptm_options_destroy, pb_ptm_options_set
+  public :: pb_ptm_options_get, pb_ptm_options_set_variant, pb_ptm_options_variant
+  public :: pb_ptm_option_count, pb_ptm_option_key, pb_ptm_variant_count, pb_ptm_variant_name
+  public :: pb_tortuosity_grid, pb_ptm_result_destroy, pb_ptm_result_info
+  public :: pb_ptm_result_get_map, pb_ptm_result_get_summary, pb_ptm_result_get_paths
+  public :: pb_ptm_result_get_polyline, pb_ptm_result_polyline
+  public :: pb_ptm_result_write_map_csv, pb_ptm_result_write_heatmap_svg
+  public :: pb_ptm_result_write_paths_vtk
+  public :: pb_ptm_summary_value_count, pb_ptm_summary_key, pb_ptm_summary_unit
 
   !> Fit the models of Table 2: `pb_fit_models(x, y, model_mask, fit, ierr)` with unit
   !> weights, or `pb_fit_models(x, y, weights, model_mask, fit, ierr)`.
   interface pb_fit_models
     module procedure pb_fit_models_unweighted, pb_fit_models_weighted
   end interface pb_fit_models
+
+  ! How a tau map array is laid out for C (private; see map_layout()).
+  integer, parameter :: MAP_WHOLE = 1, MAP_SECTION = 2, MAP_SHAPE = 3, MAP_SHORT = 4
 
   ! ---------------------------------------------------------------------------------------
   ! Raw C interfaces, one per exported symbol (capi/porebed.symbols), matching porebed.h.
@@ -1098,6 +1151,226 @@ module porebed
       integer(c_int32_t), value :: index
       type(c_ptr) :: str
     end function c_pb_rem_report_key
+
+    ! --- Geometric tortuosity: Path Tracking Method, Regular Grid Method -----------------
+
+    ! pb_status pb_ptm_options_create(pb_ptm_options** out)
+    function c_pb_ptm_options_create(out) bind(C, name="pb_ptm_options_create") result(status)
+      import :: c_ptr, c_int32_t
+      type(c_ptr), intent(out) :: out
+      integer(c_int32_t) :: status
+    end function c_pb_ptm_options_create
+
+    ! void pb_ptm_options_destroy(pb_ptm_options* options)
+    subroutine c_pb_ptm_options_destroy(options) bind(C, name="pb_ptm_options_destroy")
+      import :: c_ptr
+      type(c_ptr), value :: options
+    end subroutine c_pb_ptm_options_destroy
+
+    ! pb_status pb_ptm_options_set(pb_ptm_options* options, const char* key, double value)
+    function c_pb_ptm_options_set(options, key, value) bind(C, name="pb_ptm_options_set") &
+        result(status)
+      import :: c_ptr, c_char, c_double, c_int32_t
+      type(c_ptr), value :: options
+      character(kind=c_char), intent(in) :: key(*)
+      real(c_double), value :: value
+      integer(c_int32_t) :: status
+    end function c_pb_ptm_options_set
+
+    ! pb_status pb_ptm_options_get(const pb_ptm_options* options, const char* key,
+    !     double* value)
+    function c_pb_ptm_options_get(options, key, value) bind(C, name="pb_ptm_options_get") &
+        result(status)
+      import :: c_ptr, c_char, c_double, c_int32_t
+      type(c_ptr), value :: options
+      character(kind=c_char), intent(in) :: key(*)
+      real(c_double), intent(out) :: value
+      integer(c_int32_t) :: status
+    end function c_pb_ptm_options_get
+
+    ! pb_status pb_ptm_options_set_variant(pb_ptm_options* options, const char* variant)
+    function c_pb_ptm_options_set_variant(options, variant) &
+        bind(C, name="pb_ptm_options_set_variant") result(status)
+      import :: c_ptr, c_char, c_int32_t
+      type(c_ptr), value :: options
+      character(kind=c_char), intent(in) :: variant(*)
+      integer(c_int32_t) :: status
+    end function c_pb_ptm_options_set_variant
+
+    ! const char* pb_ptm_options_variant(const pb_ptm_options* options)
+    function c_pb_ptm_options_variant(options) bind(C, name="pb_ptm_options_variant") &
+        result(str)
+      import :: c_ptr
+      type(c_ptr), value :: options
+      type(c_ptr) :: str
+    end function c_pb_ptm_options_variant
+
+    ! int32_t pb_ptm_option_count(void)
+    function c_pb_ptm_option_count() bind(C, name="pb_ptm_option_count") result(n)
+      import :: c_int32_t
+      integer(c_int32_t) :: n
+    end function c_pb_ptm_option_count
+
+    ! const char* pb_ptm_option_key(int32_t index)
+    function c_pb_ptm_option_key(index) bind(C, name="pb_ptm_option_key") result(str)
+      import :: c_ptr, c_int32_t
+      integer(c_int32_t), value :: index
+      type(c_ptr) :: str
+    end function c_pb_ptm_option_key
+
+    ! int32_t pb_ptm_variant_count(void)
+    function c_pb_ptm_variant_count() bind(C, name="pb_ptm_variant_count") result(n)
+      import :: c_int32_t
+      integer(c_int32_t) :: n
+    end function c_pb_ptm_variant_count
+
+    ! const char* pb_ptm_variant_name(int32_t index)
+    function c_pb_ptm_variant_name(index) bind(C, name="pb_ptm_variant_name") result(str)
+      import :: c_ptr, c_int32_t
+      integer(c_int32_t), value :: index
+      type(c_ptr) :: str
+    end function c_pb_ptm_variant_name
+
+    ! pb_status pb_tortuosity_grid(const pb_bed* bed, int32_t nx, int32_t ny,
+    !     const pb_ptm_options* options, pb_progress_fn progress, void* user,
+    !     int64_t map_capacity, double* tau_map, int32_t summary_capacity, double* summary,
+    !     pb_ptm_result** result)
+    !     (options, progress, user, tau_map, summary and result may be NULL: absent here)
+    function c_pb_tortuosity_grid(bed, nx, ny, options, progress, user, map_capacity, tau_map, &
+                                  summary_capacity, summary, result) &
+        bind(C, name="pb_tortuosity_grid") result(status)
+      import :: c_ptr, c_funptr, c_double, c_int32_t, c_int64_t
+      type(c_ptr), value :: bed
+      integer(c_int32_t), value :: nx, ny
+      type(c_ptr), value :: options
+      type(c_funptr), value :: progress
+      type(c_ptr), value :: user
+      integer(c_int64_t), value :: map_capacity
+      real(c_double), intent(inout), optional :: tau_map(*)
+      integer(c_int32_t), value :: summary_capacity
+      real(c_double), intent(inout), optional :: summary(*)
+      type(c_ptr), intent(inout), optional :: result
+      integer(c_int32_t) :: status
+    end function c_pb_tortuosity_grid
+
+    ! void pb_ptm_result_destroy(pb_ptm_result* result)
+    subroutine c_pb_ptm_result_destroy(result) bind(C, name="pb_ptm_result_destroy")
+      import :: c_ptr
+      type(c_ptr), value :: result
+    end subroutine c_pb_ptm_result_destroy
+
+    ! pb_status pb_ptm_result_info(const pb_ptm_result* result, int32_t* nx, int32_t* ny,
+    !     int64_t* traced_paths, int32_t* has_polylines)
+    function c_pb_ptm_result_info(result, nx, ny, traced_paths, has_polylines) &
+        bind(C, name="pb_ptm_result_info") result(status)
+      import :: c_ptr, c_int32_t, c_int64_t
+      type(c_ptr), value :: result
+      integer(c_int32_t), intent(out) :: nx, ny
+      integer(c_int64_t), intent(out) :: traced_paths
+      integer(c_int32_t), intent(out) :: has_polylines
+      integer(c_int32_t) :: status
+    end function c_pb_ptm_result_info
+
+    ! pb_status pb_ptm_result_get_map(const pb_ptm_result* result, int64_t capacity,
+    !     double* tau_map)
+    function c_pb_ptm_result_get_map(result, capacity, tau_map) &
+        bind(C, name="pb_ptm_result_get_map") result(status)
+      import :: c_ptr, c_double, c_int32_t, c_int64_t
+      type(c_ptr), value :: result
+      integer(c_int64_t), value :: capacity
+      real(c_double), intent(inout) :: tau_map(*)
+      integer(c_int32_t) :: status
+    end function c_pb_ptm_result_get_map
+
+    ! pb_status pb_ptm_result_get_summary(const pb_ptm_result* result, int32_t capacity,
+    !     double* summary)
+    function c_pb_ptm_result_get_summary(result, capacity, summary) &
+        bind(C, name="pb_ptm_result_get_summary") result(status)
+      import :: c_ptr, c_double, c_int32_t
+      type(c_ptr), value :: result
+      integer(c_int32_t), value :: capacity
+      real(c_double), intent(inout) :: summary(*)
+      integer(c_int32_t) :: status
+    end function c_pb_ptm_result_get_summary
+
+    ! pb_status pb_ptm_result_get_paths(const pb_ptm_result* result, int64_t capacity,
+    !     int32_t* status, int64_t* path_id, double* tau, double* length, int64_t* steps,
+    !     int64_t* triangles, double* start_points, double* end_points)
+    !     (every array may be NULL: absent here)
+    function c_pb_ptm_result_get_paths(result, capacity, path_status, path_id, tau, length, &
+                                       steps, triangles, start_points, end_points) &
+        bind(C, name="pb_ptm_result_get_paths") result(status)
+      import :: c_ptr, c_double, c_int32_t, c_int64_t
+      type(c_ptr), value :: result
+      integer(c_int64_t), value :: capacity
+      integer(c_int32_t), intent(inout), optional :: path_status(*)
+      integer(c_int64_t), intent(inout), optional :: path_id(*)
+      real(c_double), intent(inout), optional :: tau(*), length(*)
+      integer(c_int64_t), intent(inout), optional :: steps(*), triangles(*)
+      real(c_double), intent(inout), optional :: start_points(*), end_points(*)
+      integer(c_int32_t) :: status
+    end function c_pb_ptm_result_get_paths
+
+    ! pb_status pb_ptm_result_get_polyline(const pb_ptm_result* result, int64_t start,
+    !     int64_t capacity, double* points, int64_t* n_points)
+    !     (points may be NULL to query the size only: absent here)
+    function c_pb_ptm_result_get_polyline(result, start, capacity, points, n_points) &
+        bind(C, name="pb_ptm_result_get_polyline") result(status)
+      import :: c_ptr, c_double, c_int32_t, c_int64_t
+      type(c_ptr), value :: result
+      integer(c_int64_t), value :: start, capacity
+      real(c_double), intent(inout), optional :: points(*)
+      integer(c_int64_t), intent(inout) :: n_points
+      integer(c_int32_t) :: status
+    end function c_pb_ptm_result_get_polyline
+
+    ! pb_status pb_ptm_result_write_map_csv(const pb_ptm_result* result, const char* path)
+    function c_pb_ptm_result_write_map_csv(result, path) &
+        bind(C, name="pb_ptm_result_write_map_csv") result(status)
+      import :: c_ptr, c_char, c_int32_t
+      type(c_ptr), value :: result
+      character(kind=c_char), intent(in) :: path(*)
+      integer(c_int32_t) :: status
+    end function c_pb_ptm_result_write_map_csv
+
+    ! pb_status pb_ptm_result_write_heatmap_svg(const pb_ptm_result* result, const char* path)
+    function c_pb_ptm_result_write_heatmap_svg(result, path) &
+        bind(C, name="pb_ptm_result_write_heatmap_svg") result(status)
+      import :: c_ptr, c_char, c_int32_t
+      type(c_ptr), value :: result
+      character(kind=c_char), intent(in) :: path(*)
+      integer(c_int32_t) :: status
+    end function c_pb_ptm_result_write_heatmap_svg
+
+    ! pb_status pb_ptm_result_write_paths_vtk(const pb_ptm_result* result, const char* path)
+    function c_pb_ptm_result_write_paths_vtk(result, path) &
+        bind(C, name="pb_ptm_result_write_paths_vtk") result(status)
+      import :: c_ptr, c_char, c_int32_t
+      type(c_ptr), value :: result
+      character(kind=c_char), intent(in) :: path(*)
+      integer(c_int32_t) :: status
+    end function c_pb_ptm_result_write_paths_vtk
+
+    ! int32_t pb_ptm_summary_value_count(void)
+    function c_pb_ptm_summary_value_count() bind(C, name="pb_ptm_summary_value_count") &
+        result(n)
+      import :: c_int32_t
+      integer(c_int32_t) :: n
+    end function c_pb_ptm_summary_value_count
+
+    ! const char* pb_ptm_summary_key(int32_t index)
+    function c_pb_ptm_summary_key(index) bind(C, name="pb_ptm_summary_key") result(str)
+      import :: c_ptr, c_int32_t
+      integer(c_int32_t), value :: index
+      type(c_ptr) :: str
+    end function c_pb_ptm_summary_key
+
+    ! const char* pb_ptm_summary_unit(int32_t index)
+    function c_pb_ptm_summary_unit(index) bind(C, name="pb_ptm_summary_unit") result(str)
+      import :: c_ptr, c_int32_t
+      integer(c_int32_t), value :: index
+      type(c_ptr) :: str
+    end function c_pb_ptm_summary_unit
   end interface
 
 contains
@@ -2685,6 +2958,561 @@ contains
   end function pb_rem_report_key
 
   ! =======================================================================================
+  ! Geometric tortuosity: Path Tracking Method, Regular Grid Method (paper sections 2.2.3, 3.5)
+  ! =======================================================================================
+
+  !> New options for `pb_tortuosity_grid()`, every one at its documented default (rule set
+  !> "S0", paths along z; docs/ptm.md).
+  !> @param options  receives the options; unset on failure; release with
+  !>                 `pb_ptm_options_destroy()`
+  !> @param ierr     `PB_OK`, or `PB_ERR_OUT_OF_MEMORY`
+  subroutine pb_ptm_options_create(options, ierr)
+    type(pb_ptm_options), intent(out) :: options
+    integer(c_int32_t), intent(out) :: ierr
+    type(c_ptr) :: handle
+
+    handle = c_null_ptr
+    ierr = c_pb_ptm_options_create(handle)
+    if (ierr == PB_OK) options%ptr = handle
+  end subroutine pb_ptm_options_create
+
+  !> Destroy options and reset the handle to unset. An unset handle is accepted and ignored.
+  !> Elemental: accepts arrays of handles.
+  impure elemental subroutine pb_ptm_options_destroy(options)
+    type(pb_ptm_options), intent(inout) :: options
+    if (c_associated(options%ptr)) call c_pb_ptm_options_destroy(options%ptr)
+    options%ptr = c_null_ptr
+  end subroutine pb_ptm_options_destroy
+
+  !> Set one option by key (`pb_ptm_option_key()` lists them); see porebed.h for every key,
+  !> its unit and its default: "axis" (a `PB_AXIS_*` value, `PB_AXIS_Z` by default), "margin"
+  !> [m], "vertical_start", "particle_choice", "ideal_location", "end_rule", "end_reach",
+  !> "close_distance", "step_guard", "degenerate_tolerance", "start_candidates",
+  !> "core_fraction", "polylines" (1 keeps every path's points for
+  !> `pb_ptm_result_get_polyline()` and `pb_ptm_result_write_paths_vtk()`), "threads" (0 =
+  !> OpenMP default). Whole-number and 0/1 options take a whole real value.
+  !> @param options  the options
+  !> @param key      the option's key; trailing blanks are ignored
+  !> @param value    the new value, finite and within the key's range
+  !> @param ierr     `PB_OK`; `PB_ERR_NULL_POINTER` ("options"); `PB_ERR_INVALID_ARGUMENT`
+  !>                 (unknown key -> "key", listing the known ones; NaN/Inf -> the key; a key
+  !>                 containing `c_null_char`: checked here, message ""); `PB_ERR_OUT_OF_RANGE`
+  !>                 (the message names the key and its range); the options are unchanged on
+  !>                 failure
+  subroutine pb_ptm_options_set(options, key, value, ierr)
+    type(pb_ptm_options), intent(in) :: options
+    character(len=*), intent(in) :: key
+    real(c_double), intent(in) :: value
+    integer(c_int32_t), intent(out) :: ierr
+
+    if (index(key, c_null_char) > 0) then
+      call refuse(PB_ERR_INVALID_ARGUMENT, ierr)
+      return
+    end if
+    ierr = c_pb_ptm_options_set(options%ptr, trim(key) // c_null_char, value)
+  end subroutine pb_ptm_options_set
+
+  !> Read one option by key.
+  !> @param options  the options
+  !> @param key      the option's key; trailing blanks are ignored
+  !> @param value    receives the value (`intent(inout)`: unchanged on failure)
+  !> @param ierr     `PB_OK`; `PB_ERR_NULL_POINTER` ("options"); `PB_ERR_INVALID_ARGUMENT`
+  !>                 (unknown key; a key containing `c_null_char`: checked here, message "")
+  subroutine pb_ptm_options_get(options, key, value, ierr)
+    type(pb_ptm_options), intent(in) :: options
+    character(len=*), intent(in) :: key
+    real(c_double), intent(inout) :: value
+    integer(c_int32_t), intent(out) :: ierr
+    real(c_double) :: c_value
+
+    if (index(key, c_null_char) > 0) then
+      call refuse(PB_ERR_INVALID_ARGUMENT, ierr)
+      return
+    end if
+    ierr = c_pb_ptm_options_get(options%ptr, trim(key) // c_null_char, c_value)
+    if (ierr == PB_OK) value = c_value
+  end subroutine pb_ptm_options_get
+
+  !> Set the rule options ("vertical_start", "particle_choice", "ideal_location") to a named
+  !> rule set (`pb_ptm_variant_name()` lists them): "S0" (the default: centres only), "S2" (no
+  !> vertical start segment), "S4" (surface distance), "V3" (ideal location touching the three
+  !> spheres). The other options are left alone.
+  !> @param options  the options
+  !> @param variant  the rule set's name; trailing blanks are ignored
+  !> @param ierr     `PB_OK`; `PB_ERR_NULL_POINTER` ("options"); `PB_ERR_INVALID_ARGUMENT`
+  !>                 (an unknown name -> "variant", listing the known ones; a name containing
+  !>                 `c_null_char`: checked here, message ""); the options are unchanged on
+  !>                 failure
+  subroutine pb_ptm_options_set_variant(options, variant, ierr)
+    type(pb_ptm_options), intent(in) :: options
+    character(len=*), intent(in) :: variant
+    integer(c_int32_t), intent(out) :: ierr
+
+    if (index(variant, c_null_char) > 0) then
+      call refuse(PB_ERR_INVALID_ARGUMENT, ierr)
+      return
+    end if
+    ierr = c_pb_ptm_options_set_variant(options%ptr, trim(variant) // c_null_char)
+  end subroutine pb_ptm_options_set_variant
+
+  !> Name of the rule set the options follow: "S0", "S2", "S4", "V3", or "custom" when the
+  !> rule options match none of them.
+  !> @param options  the options
+  !> @return         the name, or "" for an unset handle
+  function pb_ptm_options_variant(options) result(str)
+    type(pb_ptm_options), intent(in) :: options
+    character(len=:), allocatable :: str
+    str = pb_c_string(c_pb_ptm_options_variant(options%ptr))
+  end function pb_ptm_options_variant
+
+  !> Number of option keys of `pb_tortuosity_grid()`; `pb_ptm_option_key(1..count)` lists them.
+  function pb_ptm_option_count() result(n)
+    integer(c_int32_t) :: n
+    n = c_pb_ptm_option_count()
+  end function pb_ptm_option_count
+
+  !> Key of an option, e.g. "axis".
+  !> @param index  1-based, 1..`pb_ptm_option_count()`
+  !> @return       the key, or "" if `index` is out of range
+  function pb_ptm_option_key(index) result(str)
+    integer(c_int32_t), intent(in) :: index
+    character(len=:), allocatable :: str
+    str = pb_c_string(c_pb_ptm_option_key(c_index(index)))
+  end function pb_ptm_option_key
+
+  !> Number of named rule sets; `pb_ptm_variant_name(1..count)` lists them.
+  function pb_ptm_variant_count() result(n)
+    integer(c_int32_t) :: n
+    n = c_pb_ptm_variant_count()
+  end function pb_ptm_variant_count
+
+  !> Name of a rule set, e.g. "S0" for index 1.
+  !> @param index  1-based, 1..`pb_ptm_variant_count()`
+  !> @return       the name, or "" if `index` is out of range
+  function pb_ptm_variant_name(index) result(str)
+    integer(c_int32_t), intent(in) :: index
+    character(len=:), allocatable :: str
+    str = pb_c_string(c_pb_ptm_variant_name(c_index(index)))
+  end function pb_ptm_variant_name
+
+  !> Geometric tortuosity of a bed by the Path Tracking Method on a regular grid: nx x ny
+  !> cell-centred start points on the bottom plane z_b = min(z - r), inside the lateral extent
+  !> of the sphere surfaces (less the "margin" option), one path from each up to the top plane
+  !> z_t = max(z + r), tau = L_p / L_0. Start point (i, j), i = 1..nx along x and j = 1..ny
+  !> along y for paths along z (along y and z for paths along x, z and x along y), gives
+  !> `tau(i, j)`; `summary(PB_PTM_TAU_MEAN)` is the mean tau, and so on for every `PB_PTM_*`
+  !> index (1-based; keys and units from `pb_ptm_summary_key()` / `pb_ptm_summary_unit()`).
+  !> Results are identical, bit for bit, for any number of threads. The optional arguments
+  !> follow `ny`, so pass `ierr=` (and any argument after one left out) by keyword.
+  !> @param bed       the bed: at least 4 spheres with distinct centres
+  !> @param nx, ny    grid size, each 1..100000, nx * ny <= 10^9 (the paper: 100 x 100)
+  !> @param tau       optional map, at least nx x ny: `tau(i, j)` receives tau of start point
+  !>                  (i, j), NaN where the path failed; the elements beyond `tau(1:nx, 1:ny)`
+  !>                  of a larger array are left alone. Unchanged on failure
+  !>                  (`intent(inout)`). An array with fewer than nx * ny elements gives
+  !>                  `PB_ERR_BUFFER_TOO_SMALL` from C ("map_capacity", its size the capacity:
+  !>                  nothing is computed or written); one with enough elements but an extent
+  !>                  too small (e.g. transposed, ny x nx) is refused here
+  !> @param summary   optional, size >= `PB_PTM_SUMMARY_COUNT` (its size is the capacity);
+  !>                  receives the `PB_PTM_*` values; unchanged on failure
+  !> @param options   optional; the defaults (rule set S0, axis z) when absent (or unset)
+  !> @param result    optional; receives the result handle (the map, the summary, the records
+  !>                  per start point and, with "polylines" = 1, the paths' points), unset on
+  !>                  failure; release it with `pb_ptm_result_destroy()`
+  !> @param progress  optional `bind(C)` function with the interface `pb_progress_callback`,
+  !>                  called now and then with the fraction done; a non-zero result cancels
+  !> @param user      optional; passed unchanged to `progress` (`c_null_ptr` when absent)
+  !> @param ierr      `PB_OK`; `PB_ERR_NULL_POINTER` ("bed"); `PB_ERR_OUT_OF_RANGE` ("nx",
+  !>                  "ny", "margin" too large for the bed); `PB_ERR_INVALID_ARGUMENT` (fewer
+  !>                  than 4 spheres, two spheres with the same centre; a `tau` of the wrong
+  !>                  shape: checked here without calling C, message "");
+  !>                  `PB_ERR_BUFFER_TOO_SMALL` ("map_capacity", "summary_capacity");
+  !>                  `PB_ERR_CANCELLED` (by `progress`; nothing written);
+  !>                  `PB_ERR_RESOURCE_LIMIT` (nx * ny > 10^9); `PB_ERR_OUT_OF_MEMORY`
+  subroutine pb_tortuosity_grid(bed, nx, ny, tau, summary, options, result, progress, user, ierr)
+    type(pb_bed), intent(in) :: bed
+    integer(c_int32_t), intent(in) :: nx, ny
+    real(c_double), intent(inout), optional :: tau(:, :)
+    real(c_double), intent(inout), optional :: summary(:)
+    type(pb_ptm_options), intent(in), optional :: options
+    type(pb_ptm_result), intent(out), optional :: result
+    procedure(pb_progress_callback), optional :: progress
+    type(c_ptr), intent(in), optional :: user
+    integer(c_int32_t), intent(out) :: ierr
+    type(c_ptr) :: c_options, c_user, handle
+    type(c_funptr) :: c_progress
+    real(c_double) :: empty(1)
+
+    c_options = c_null_ptr
+    if (present(options)) c_options = options%ptr
+    c_progress = c_null_funptr
+    if (present(progress)) c_progress = c_funloc(progress)
+    c_user = c_null_ptr
+    if (present(user)) c_user = user
+    ! The handle is always requested (C builds the result anyway) and dropped if not wanted.
+    handle = c_null_ptr
+    if (.not. present(tau)) then
+      call run_tortuosity_grid(bed%ptr, nx, ny, c_options, c_progress, c_user, 0_c_int64_t, &
+                               summary, handle, ierr)
+    else
+      select case (map_layout(size(tau, 1, kind=c_int64_t), size(tau, 2, kind=c_int64_t), &
+                              nx, ny))
+      case (MAP_WHOLE)
+        call run_tortuosity_grid(bed%ptr, nx, ny, c_options, c_progress, c_user, &
+                                 size(tau, kind=c_int64_t), summary, handle, ierr, tau)
+      case (MAP_SECTION)
+        call run_tortuosity_grid(bed%ptr, nx, ny, c_options, c_progress, c_user, &
+                                 int(nx, c_int64_t) * int(ny, c_int64_t), summary, handle, ierr, &
+                                 tau(1:nx, 1:ny))
+      case (MAP_SHAPE)
+        call refuse(PB_ERR_INVALID_ARGUMENT, ierr)
+      case default
+        ! Too few elements (or nx, ny out of range): C reports it, the size as the capacity.
+        if (size(tau) > 0) then
+          call run_tortuosity_grid(bed%ptr, nx, ny, c_options, c_progress, c_user, &
+                                   size(tau, kind=c_int64_t), summary, handle, ierr, tau)
+        else
+          empty = 0
+          call run_tortuosity_grid(bed%ptr, nx, ny, c_options, c_progress, c_user, &
+                                   0_c_int64_t, summary, handle, ierr, empty)
+        end if
+      end select
+    end if
+    if (ierr == PB_OK .and. present(result)) then
+      result%ptr = handle
+    else if (c_associated(handle)) then
+      call c_pb_ptm_result_destroy(handle)
+    end if
+  end subroutine pb_tortuosity_grid
+
+  !> Destroy a result and reset the handle to unset. An unset handle is accepted and ignored.
+  !> Elemental: accepts arrays of handles.
+  impure elemental subroutine pb_ptm_result_destroy(result)
+    type(pb_ptm_result), intent(inout) :: result
+    if (c_associated(result%ptr)) call c_pb_ptm_result_destroy(result%ptr)
+    result%ptr = c_null_ptr
+  end subroutine pb_ptm_result_destroy
+
+  !> Size of a result. Every output is optional (pass `ierr=` by keyword then).
+  !> @param result         the result
+  !> @param nx, ny         the grid size
+  !> @param traced_paths   number of distinct paths traced, ok or failed (start points on one
+  !>                       first triangle share a path; `integer(c_int64_t)`); the summary's
+  !>                       `summary(PB_PTM_DISTINCT_PATHS)` counts only the ok ones
+  !> @param has_polylines  .true. if the run kept the points of every path ("polylines" = 1)
+  !> @param ierr           `PB_OK`, or `PB_ERR_NULL_POINTER` for an unset handle ("result");
+  !>                       outputs unchanged on failure
+  subroutine pb_ptm_result_info(result, nx, ny, traced_paths, has_polylines, ierr)
+    type(pb_ptm_result), intent(in) :: result
+    integer(c_int32_t), intent(out), optional :: nx, ny
+    integer(c_int64_t), intent(out), optional :: traced_paths
+    logical, intent(out), optional :: has_polylines
+    integer(c_int32_t), intent(out) :: ierr
+    integer(c_int32_t) :: c_nx, c_ny, c_has
+    integer(c_int64_t) :: c_traced
+
+    ierr = c_pb_ptm_result_info(result%ptr, c_nx, c_ny, c_traced, c_has)
+    if (ierr /= PB_OK) return
+    if (present(nx)) nx = c_nx
+    if (present(ny)) ny = c_ny
+    if (present(traced_paths)) traced_paths = c_traced
+    if (present(has_polylines)) has_polylines = c_has /= 0
+  end subroutine pb_ptm_result_info
+
+  !> The tau map again, as `pb_tortuosity_grid()` wrote it: `tau(i, j)` for start point (i, j),
+  !> NaN where the path failed.
+  !> @param result  the result
+  !> @param tau     at least nx x ny (see `pb_ptm_result_info()`); elements beyond
+  !>                `tau(1:nx, 1:ny)` are left alone; unchanged on failure
+  !> @param ierr    `PB_OK`; `PB_ERR_NULL_POINTER` ("result"); `PB_ERR_BUFFER_TOO_SMALL`
+  !>                ("capacity": fewer than nx * ny elements); `PB_ERR_INVALID_ARGUMENT`
+  !>                (enough elements but an extent too small, e.g. ny x nx: checked here
+  !>                without calling C, message "")
+  subroutine pb_ptm_result_get_map(result, tau, ierr)
+    type(pb_ptm_result), intent(in) :: result
+    real(c_double), intent(inout) :: tau(:, :)
+    integer(c_int32_t), intent(out) :: ierr
+    integer(c_int32_t) :: nx, ny, has
+    integer(c_int64_t) :: distinct
+    real(c_double) :: empty(1)
+
+    nx = 0
+    ny = 0
+    if (c_associated(result%ptr)) then
+      ierr = c_pb_ptm_result_info(result%ptr, nx, ny, distinct, has)
+      if (ierr /= PB_OK) return
+    end if
+    select case (map_layout(size(tau, 1, kind=c_int64_t), size(tau, 2, kind=c_int64_t), nx, ny))
+    case (MAP_WHOLE)
+      ierr = c_pb_ptm_result_get_map(result%ptr, size(tau, kind=c_int64_t), tau)
+    case (MAP_SECTION)
+      ierr = c_pb_ptm_result_get_map(result%ptr, int(nx, c_int64_t) * int(ny, c_int64_t), &
+                                     tau(1:nx, 1:ny))
+    case (MAP_SHAPE)
+      call refuse(PB_ERR_INVALID_ARGUMENT, ierr)
+    case default
+      if (size(tau) > 0) then
+        ierr = c_pb_ptm_result_get_map(result%ptr, size(tau, kind=c_int64_t), tau)
+      else
+        empty = 0
+        ierr = c_pb_ptm_result_get_map(result%ptr, 0_c_int64_t, empty)
+      end if
+    end select
+  end subroutine pb_ptm_result_get_map
+
+  !> The summary again: `summary(PB_PTM_TAU_MEAN)`, ... for every `PB_PTM_*` index.
+  !> @param result   the result
+  !> @param summary  size >= `PB_PTM_SUMMARY_COUNT`; its size is the capacity; unchanged on
+  !>                 failure
+  !> @param ierr     `PB_OK`; `PB_ERR_NULL_POINTER` ("result"); `PB_ERR_BUFFER_TOO_SMALL`
+  !>                 ("capacity")
+  subroutine pb_ptm_result_get_summary(result, summary, ierr)
+    type(pb_ptm_result), intent(in) :: result
+    real(c_double), intent(inout) :: summary(:)
+    integer(c_int32_t), intent(out) :: ierr
+    real(c_double) :: empty(1)
+
+    if (size(summary) > 0) then
+      ierr = c_pb_ptm_result_get_summary(result%ptr, capacity32(size(summary, kind=c_int64_t)), &
+                                         summary)
+    else
+      empty = 0
+      ierr = c_pb_ptm_result_get_summary(result%ptr, 0_c_int32_t, empty)
+    end if
+  end subroutine pb_ptm_result_get_summary
+
+  !> Records of every start point, element k = i + nx (j - 1) for start point (i, j) (the
+  !> order of the tau map: `reshape(tau, [nx, ny])` is the map). Every array is optional; each
+  !> one given must hold n = nx * ny start points (at least n elements, or shape (3, m) with
+  !> m >= n for the 3-vectors); elements beyond n are left alone, and all are unchanged on
+  !> failure. Pass `ierr=` by keyword.
+  !> @param result        the result
+  !> @param status        the `PB_PATH_*` status of each start point's path
+  !> @param path_id       the distinct path it follows, 1..traced_paths
+  !>                      (`pb_ptm_result_info()`; 1-based, C index + 1), 0 for a start
+  !>                      failure (`integer(c_int64_t)`). The map CSV quotes the 0-based C id
+  !> @param tau           tau (NaN unless the path is ok)
+  !> @param length        path length L_p [m] (as far as it got for a failed path, 0 for a start
+  !>                      failure)
+  !> @param steps         tetrahedral steps taken (`integer(c_int64_t)`)
+  !> @param triangles     shape (3, m): `triangles(:, k)` are the sphere indices of the first
+  !>                      triangle, ascending and 1-based (C index + 1: `centers(:, triangles(1,
+  !>                      k))` is a sphere of it), 0 for a start failure (`integer(c_int64_t)`)
+  !> @param start_points  shape (3, m): first point of the path (x, y, z) [m], bed coordinates
+  !>                      (the start point itself for a start failure)
+  !> @param end_points    shape (3, m): last point of the path [m]
+  !> @param ierr          `PB_OK`; `PB_ERR_NULL_POINTER` ("result"); `PB_ERR_BUFFER_TOO_SMALL`
+  !>                      ("capacity": the smallest array given holds fewer than n);
+  !>                      `PB_ERR_INVALID_ARGUMENT` (a 3-vector array whose first extent is not
+  !>                      3: checked here without calling C, message "")
+  subroutine pb_ptm_result_get_paths(result, status, path_id, tau, length, steps, triangles, &
+                                     start_points, end_points, ierr)
+    type(pb_ptm_result), intent(in) :: result
+    integer(c_int32_t), intent(inout), optional :: status(:)
+    integer(c_int64_t), intent(inout), optional :: path_id(:)
+    real(c_double), intent(inout), optional :: tau(:), length(:)
+    integer(c_int64_t), intent(inout), optional :: steps(:)
+    integer(c_int64_t), intent(inout), optional :: triangles(:, :)
+    real(c_double), intent(inout), optional :: start_points(:, :), end_points(:, :)
+    integer(c_int32_t), intent(out) :: ierr
+    integer(c_int64_t) :: capacity, n, distinct
+    integer(c_int32_t) :: nx, ny, has
+
+    ! One capacity for every array: the smallest one given (none given: nothing to fill).
+    capacity = huge(capacity)
+    if (present(status)) capacity = min(capacity, size(status, kind=c_int64_t))
+    if (present(path_id)) capacity = min(capacity, size(path_id, kind=c_int64_t))
+    if (present(tau)) capacity = min(capacity, size(tau, kind=c_int64_t))
+    if (present(length)) capacity = min(capacity, size(length, kind=c_int64_t))
+    if (present(steps)) capacity = min(capacity, size(steps, kind=c_int64_t))
+    if (present(triangles)) then
+      if (size(triangles, 1) /= 3) then
+        call refuse(PB_ERR_INVALID_ARGUMENT, ierr)
+        return
+      end if
+      capacity = min(capacity, size(triangles, 2, kind=c_int64_t))
+    end if
+    if (present(start_points)) then
+      if (size(start_points, 1) /= 3) then
+        call refuse(PB_ERR_INVALID_ARGUMENT, ierr)
+        return
+      end if
+      capacity = min(capacity, size(start_points, 2, kind=c_int64_t))
+    end if
+    if (present(end_points)) then
+      if (size(end_points, 1) /= 3) then
+        call refuse(PB_ERR_INVALID_ARGUMENT, ierr)
+        return
+      end if
+      capacity = min(capacity, size(end_points, 2, kind=c_int64_t))
+    end if
+    ! Arrays that are absent are passed as NULL (not wanted); C checks the capacity before
+    ! writing anything.
+    ierr = c_pb_ptm_result_get_paths(result%ptr, capacity, status, path_id, tau, length, steps, &
+                                     triangles, start_points, end_points)
+    if (ierr /= PB_OK) return
+    if (present(path_id) .or. present(triangles)) then
+      ierr = c_pb_ptm_result_info(result%ptr, nx, ny, distinct, has)
+      if (ierr /= PB_OK) return
+      n = int(nx, c_int64_t) * int(ny, c_int64_t)
+      ! 0-based C indices (-1 for none) as 1-based Fortran ones (0 for none).
+      if (present(path_id)) path_id(1:n) = path_id(1:n) + 1
+      if (present(triangles)) triangles(:, 1:n) = triangles(:, 1:n) + 1
+    end if
+  end subroutine pb_ptm_result_get_paths
+
+  !> Points of the path from start point (i, j): query-then-fill. Without `points` only the
+  !> number of points is returned; with it, `points(:, k)` = (x, y, z) [m] of point k,
+  !> k = 1..n_points, from the start on the bottom plane to the end on the top plane (bed
+  !> coordinates); columns beyond n_points are left alone. A start failure has 0 points.
+  !> Start points on one first triangle share their path, hence their points.
+  !> `pb_ptm_result_polyline()` allocates the array itself.
+  !> @param result    the result of a run with the option "polylines" = 1
+  !> @param i, j      the start point, 1..nx and 1..ny (1-based; the C start index is
+  !>                  i - 1 + nx (j - 1))
+  !> @param n_points  receives the number of points (`integer(c_int64_t)`), also on
+  !>                  `PB_ERR_BUFFER_TOO_SMALL`; otherwise unchanged on failure
+  !> @param points    optional, shape (3, m) with m >= n_points; its second extent is the
+  !>                  capacity
+  !> @param ierr      `PB_OK`; `PB_ERR_UNSUPPORTED` (the run did not keep polylines);
+  !>                  `PB_ERR_NULL_POINTER` ("result"); `PB_ERR_BUFFER_TOO_SMALL` ("capacity");
+  !>                  `PB_ERR_OUT_OF_RANGE` (i or j outside the grid) and
+  !>                  `PB_ERR_INVALID_ARGUMENT` (size(points, 1) /= 3): both checked here
+  !>                  without calling C, message ""
+  subroutine pb_ptm_result_get_polyline(result, i, j, n_points, points, ierr)
+    type(pb_ptm_result), intent(in) :: result
+    integer(c_int32_t), intent(in) :: i, j
+    integer(c_int64_t), intent(inout) :: n_points
+    real(c_double), intent(inout), optional :: points(:, :)
+    integer(c_int32_t), intent(out) :: ierr
+    integer(c_int64_t) :: start, c_n
+    real(c_double) :: empty(1)
+
+    if (present(points)) then
+      if (size(points, 1) /= 3) then
+        call refuse(PB_ERR_INVALID_ARGUMENT, ierr)
+        return
+      end if
+    end if
+    call polyline_start(result, i, j, start, ierr)
+    if (ierr /= PB_OK) return
+    c_n = 0
+    if (.not. present(points)) then
+      ierr = c_pb_ptm_result_get_polyline(result%ptr, start, 0_c_int64_t, n_points=c_n)
+    else if (size(points) > 0) then
+      ierr = c_pb_ptm_result_get_polyline(result%ptr, start, size(points, 2, kind=c_int64_t), &
+                                          points, c_n)
+    else
+      empty = 0
+      ierr = c_pb_ptm_result_get_polyline(result%ptr, start, 0_c_int64_t, empty, c_n)
+    end if
+    if (ierr == PB_OK .or. ierr == PB_ERR_BUFFER_TOO_SMALL) n_points = c_n
+  end subroutine pb_ptm_result_get_polyline
+
+  !> Points of the path from start point (i, j) in an array of its own: `points(:, k)` =
+  !> (x, y, z) [m], k = 1..size(points, 2). Arguments and errors as for
+  !> `pb_ptm_result_get_polyline()`, plus `PB_ERR_OUT_OF_MEMORY`.
+  !> @param points  allocated with shape (3, n_points); shape (3, 0) on failure
+  subroutine pb_ptm_result_polyline(result, i, j, points, ierr)
+    type(pb_ptm_result), intent(in) :: result
+    integer(c_int32_t), intent(in) :: i, j
+    real(c_double), allocatable, intent(out) :: points(:, :)
+    integer(c_int32_t), intent(out) :: ierr
+    integer(c_int64_t) :: n
+    integer :: stat
+
+    n = 0
+    call pb_ptm_result_get_polyline(result, i, j, n, ierr=ierr)
+    if (ierr == PB_OK) then
+      allocate(points(3, n), stat=stat)
+      if (stat /= 0) then
+        ierr = PB_ERR_OUT_OF_MEMORY
+      else
+        call pb_ptm_result_get_polyline(result, i, j, n, points, ierr)
+        if (ierr /= PB_OK) deallocate(points)
+      end if
+    end if
+    if (.not. allocated(points)) allocate(points(3, 0))
+  end subroutine pb_ptm_result_polyline
+
+  !> Write the tau map as CSV: a comment line, the header "i,j,x,y,z,tau,status,path_id",
+  !> then one row per start point (i, j and path_id 0-based as in C; start point coordinates
+  !> in bed coordinates [m]; tau "nan" for a failed path). Written under a temporary name and
+  !> renamed.
+  !> @param result  the result
+  !> @param path    file name; trailing blanks are ignored
+  !> @param ierr    `PB_OK`; `PB_ERR_NULL_POINTER` ("result"); `PB_ERR_IO` (cannot write; the
+  !>                message quotes the path); `PB_ERR_INVALID_ARGUMENT` ("path" empty; a path
+  !>                containing `c_null_char`: checked here, message "")
+  subroutine pb_ptm_result_write_map_csv(result, path, ierr)
+    type(pb_ptm_result), intent(in) :: result
+    character(len=*), intent(in) :: path
+    integer(c_int32_t), intent(out) :: ierr
+
+    if (index(path, c_null_char) > 0) then
+      call refuse(PB_ERR_INVALID_ARGUMENT, ierr)
+      return
+    end if
+    ierr = c_pb_ptm_result_write_map_csv(result%ptr, trim(path) // c_null_char)
+  end subroutine pb_ptm_result_write_map_csv
+
+  !> Write the tau map as an SVG heat map like the paper's Fig. 16: one cell per start point, a
+  !> colour scale with its range, failed paths grey. Arguments and errors as for
+  !> `pb_ptm_result_write_map_csv()`.
+  subroutine pb_ptm_result_write_heatmap_svg(result, path, ierr)
+    type(pb_ptm_result), intent(in) :: result
+    character(len=*), intent(in) :: path
+    integer(c_int32_t), intent(out) :: ierr
+
+    if (index(path, c_null_char) > 0) then
+      call refuse(PB_ERR_INVALID_ARGUMENT, ierr)
+      return
+    end if
+    ierr = c_pb_ptm_result_write_heatmap_svg(result%ptr, trim(path) // c_null_char)
+  end subroutine pb_ptm_result_write_heatmap_svg
+
+  !> Write the distinct ok paths as legacy VTK PolyData lines for ParaView, with the cell
+  !> arrays "tau" and "starts" (start points sharing the path). Arguments and errors as for
+  !> `pb_ptm_result_write_map_csv()`, plus `PB_ERR_UNSUPPORTED` unless the run kept polylines
+  !> ("polylines" = 1).
+  subroutine pb_ptm_result_write_paths_vtk(result, path, ierr)
+    type(pb_ptm_result), intent(in) :: result
+    character(len=*), intent(in) :: path
+    integer(c_int32_t), intent(out) :: ierr
+
+    if (index(path, c_null_char) > 0) then
+      call refuse(PB_ERR_INVALID_ARGUMENT, ierr)
+      return
+    end if
+    ierr = c_pb_ptm_result_write_paths_vtk(result%ptr, trim(path) // c_null_char)
+  end subroutine pb_ptm_result_write_paths_vtk
+
+  !> Number of values `pb_tortuosity_grid()` summarises in the running library
+  !> (== `PB_PTM_SUMMARY_COUNT`).
+  function pb_ptm_summary_value_count() result(n)
+    integer(c_int32_t) :: n
+    n = c_pb_ptm_summary_value_count()
+  end function pb_ptm_summary_value_count
+
+  !> Key of a summary value, e.g. "tau_mean" for `PB_PTM_TAU_MEAN`.
+  !> @param index  1-based, a `PB_PTM_*` constant (1..`pb_ptm_summary_value_count()`)
+  !> @return       the key, or "" if `index` is out of range
+  function pb_ptm_summary_key(index) result(str)
+    integer(c_int32_t), intent(in) :: index
+    character(len=:), allocatable :: str
+    str = pb_c_string(c_pb_ptm_summary_key(c_index(index)))
+  end function pb_ptm_summary_key
+
+  !> SI unit of a summary value, e.g. "m" for `PB_PTM_DEPTH`, "1" for a dimensionless one.
+  !> @param index  1-based, a `PB_PTM_*` constant
+  !> @return       the unit, or "" if `index` is out of range
+  function pb_ptm_summary_unit(index) result(str)
+    integer(c_int32_t), intent(in) :: index
+    character(len=:), allocatable :: str
+    str = pb_c_string(c_pb_ptm_summary_unit(c_index(index)))
+  end function pb_ptm_summary_unit
+
+  ! =======================================================================================
   ! Private helpers
   ! =======================================================================================
 
@@ -2696,6 +3524,79 @@ contains
     call c_pb_clear_error()
     ierr = status
   end subroutine refuse
+
+  ! The C call of pb_tortuosity_grid with the map already laid out (tau_map absent: NULL) and
+  ! the summary passed as given (absent: NULL; empty: a capacity of 0).
+  subroutine run_tortuosity_grid(bed, nx, ny, options, progress, user, map_capacity, summary, &
+                                 handle, ierr, tau_map)
+    type(c_ptr), intent(in) :: bed, options, user
+    integer(c_int32_t), intent(in) :: nx, ny
+    type(c_funptr), intent(in) :: progress
+    integer(c_int64_t), intent(in) :: map_capacity
+    real(c_double), intent(inout), optional :: summary(:)
+    type(c_ptr), intent(inout) :: handle
+    integer(c_int32_t), intent(out) :: ierr
+    real(c_double), intent(inout), optional :: tau_map(*)
+    real(c_double) :: empty(1)
+
+    if (.not. present(summary)) then
+      ierr = c_pb_tortuosity_grid(bed, nx, ny, options, progress, user, map_capacity, tau_map, &
+                                  0_c_int32_t, result=handle)
+    else if (size(summary) > 0) then
+      ierr = c_pb_tortuosity_grid(bed, nx, ny, options, progress, user, map_capacity, tau_map, &
+                                  capacity32(size(summary, kind=c_int64_t)), summary, handle)
+    else
+      empty = 0
+      ierr = c_pb_tortuosity_grid(bed, nx, ny, options, progress, user, map_capacity, tau_map, &
+                                  0_c_int32_t, empty, handle)
+    end if
+  end subroutine run_tortuosity_grid
+
+  ! How a caller's tau(rows, columns) array is handed to C for an nx x ny map: MAP_WHOLE
+  ! (exactly nx x ny), MAP_SECTION (larger: its tau(1:nx, 1:ny) part, copied in and out by the
+  ! compiler), MAP_SHAPE (enough elements but an extent too small, e.g. transposed: refused, as
+  ! C would fill it in the wrong order) or MAP_SHORT (too few elements, or nx, ny below 1: C
+  ! reports it, with the array's size as the capacity).
+  pure function map_layout(rows, columns, nx, ny) result(layout)
+    integer(c_int64_t), intent(in) :: rows, columns
+    integer(c_int32_t), intent(in) :: nx, ny
+    integer :: layout
+
+    if (nx < 1 .or. ny < 1) then
+      layout = MAP_SHORT
+    else if (rows == nx .and. columns == ny) then
+      layout = MAP_WHOLE
+    else if (rows >= nx .and. columns >= ny) then
+      layout = MAP_SECTION
+    else if (rows * columns >= int(nx, c_int64_t) * int(ny, c_int64_t)) then
+      layout = MAP_SHAPE
+    else
+      layout = MAP_SHORT
+    end if
+  end function map_layout
+
+  ! The 0-based C start index of the 1-based start point (i, j) of a result; refused
+  ! (PB_ERR_OUT_OF_RANGE, message cleared) outside the grid. For an unset handle start = 0 and
+  ! ierr = PB_OK, so that the C function called next reports the handle.
+  subroutine polyline_start(result, i, j, start, ierr)
+    type(pb_ptm_result), intent(in) :: result
+    integer(c_int32_t), intent(in) :: i, j
+    integer(c_int64_t), intent(out) :: start
+    integer(c_int32_t), intent(out) :: ierr
+    integer(c_int32_t) :: nx, ny, has
+    integer(c_int64_t) :: distinct
+
+    start = 0
+    ierr = PB_OK
+    if (.not. c_associated(result%ptr)) return
+    ierr = c_pb_ptm_result_info(result%ptr, nx, ny, distinct, has)
+    if (ierr /= PB_OK) return
+    if (i < 1 .or. i > nx .or. j < 1 .or. j > ny) then
+      call refuse(PB_ERR_OUT_OF_RANGE, ierr)
+      return
+    end if
+    start = (int(i, c_int64_t) - 1) + int(nx, c_int64_t) * (int(j, c_int64_t) - 1)
+  end subroutine polyline_start
 
   ! An array size as an int32_t capacity (sizes above 2^31 - 1 are clamped; C only compares
   ! the capacity with what it needs).

@@ -87,7 +87,7 @@
 %apply int32_t* PB_OUTPUT { int32_t* flags };
 /* pb_ptm_result_info (pb_ptm_options_get uses double* value above) */
 %apply int32_t* PB_OUTPUT { int32_t* nx, int32_t* ny, int32_t* has_polylines };
-%apply int64_t* PB_OUTPUT { int64_t* distinct_paths };
+%apply int64_t* PB_OUTPUT { int64_t* traced_paths };
 
 /* pb_ptm_result_get_polyline's int64_t* n_points is written also on PB_ERR_BUFFER_TOO_SMALL
  * (query-then-fill), like length above. */
@@ -1197,8 +1197,8 @@ or 'V3'; the other options are left alone.";
 "pb_ptm_result_destroy(result) -> None: free a tortuosity result (None is ignored); never use
 result afterwards.";
 %feature("docstring") pb_ptm_result_info
-"pb_ptm_result_info(result) -> (status, nx, ny, distinct_paths, has_polylines): grid size,
-number of distinct paths traced (ok or failed; path_id runs 0..distinct_paths-1) and 1 if the
+"pb_ptm_result_info(result) -> (status, nx, ny, traced_paths, has_polylines): grid size,
+number of distinct paths traced (ok or failed; path_id runs 0..traced_paths-1) and 1 if the
 run kept every path's points.";
 %feature("docstring") pb_ptm_result_get_map
 "pb_ptm_result_get_map(result, out) -> status: the tau map into the float64 array out

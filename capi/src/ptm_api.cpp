@@ -115,12 +115,12 @@ pb_status pb_tortuosity_grid(const pb_bed* bed, int32_t nx, int32_t ny, const pb
                              pb_progress_fn progress, void* user, int64_t map_capacity, double* tau_map,
                              int32_t summary_capacity, double* summary, pb_ptm_result** result) {
   return guarded(__func__, [&] {
+    if (result != nullptr) *result = nullptr;
     require_pointer(bed, "bed");
     pb::require_integer_range("nx", nx, 1, 100000);
     pb::require_integer_range("ny", ny, 1, 100000);
     if (tau_map != nullptr) require_capacity("map_capacity", map_capacity, static_cast<long long>(nx) * ny);
     if (summary != nullptr) require_capacity("summary_capacity", summary_capacity, PB_PTM_SUMMARY_COUNT);
-    if (result != nullptr) *result = nullptr;
     const pb::ptm::PtmOptions defaults;
     pb::Progress callback;
     if (progress != nullptr)

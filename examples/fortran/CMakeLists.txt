@@ -1,8 +1,10 @@
 # Fortran examples: direct properties of the paper's Gaussian bed (direct.f90, test
 # example_fortran), a 1D Darcy-Forchheimer column whose packed-bed closure comes from
 # pb_closure_runtime at run time (darcy_forchheimer_1d.f90, test
-# example_fortran_darcy_forchheimer), and a 500-sphere bed packed by the Radius Expansion Method
-# with its report and indirect properties (generate_bed.f90, test example_fortran_generate_bed).
+# example_fortran_darcy_forchheimer), a 500-sphere bed packed by the Radius Expansion Method
+# with its report and indirect properties (generate_bed.f90, test example_fortran_generate_bed),
+# and the geometric tortuosity of such a bed by the Path Tracking Method on a 100 x 100 grid
+# (tortuosity.f90, test example_fortran_tortuosity).
 #
 # Built two ways: as part of the porebed build (examples/CMakeLists.txt, target porebed::fortran
 # from bindings/fortran), and on its own against an installed porebed:
@@ -36,6 +38,11 @@ target_link_libraries(porebed_example_fortran_generate_bed PRIVATE porebed::fort
 set_target_properties(porebed_example_fortran_generate_bed PROPERTIES
   Fortran_MODULE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/mod-generate-bed")
 
+add_executable(porebed_example_fortran_tortuosity tortuosity.f90)
+target_link_libraries(porebed_example_fortran_tortuosity PRIVATE porebed::fortran)
+set_target_properties(porebed_example_fortran_tortuosity PROPERTIES
+  Fortran_MODULE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/mod-tortuosity")
+
 if(_pb_example_standalone)
   enable_testing()
 endif()
@@ -50,4 +57,11 @@ set_tests_properties(example_fortran_darcy_forchheimer PROPERTIES
 # outside the box); it writes no file unless given a path.
 add_test(NAME example_fortran_generate_bed COMMAND porebed_example_fortran_generate_bed)
 set_tests_properties(example_fortran_generate_bed PROPERTIES
+  FAIL_REGULAR_EXPRESSION "check FAIL")
+# Pass/fail by exit status (`stop 1` after "check FAIL: ..." when a call fails, no path is ok or
+# the map's mean is not the summary's tau_mean), and the summary must be printed; it writes no
+# file unless given --out PREFIX.
+add_test(NAME example_fortran_tortuosity COMMAND porebed_example_fortran_tortuosity)
+set_tests_properties(example_fortran_tortuosity PROPERTIES
+  PASS_REGULAR_EXPRESSION "tau_mean = "
   FAIL_REGULAR_EXPRESSION "check FAIL")

@@ -38,3 +38,19 @@ set_tests_properties(example_julia_generate_bed PROPERTIES
   FAIL_REGULAR_EXPRESSION "check FAIL"
   TIMEOUT 900
   LABELS "julia")
+
+# Julia example: geometric tortuosity by the Path Tracking Method on a 50 × 50 grid of a jittered
+# simple cubic bed, its summary, the rule sets, and the map as CSV/SVG and the paths as VTK
+# (tortuosity.jl). It exits 1 after "check FAIL: ..." when a check fails; an uncaught Julia
+# exception ("ERROR: ...") fails it too, as the pass expression ignores the exit status.
+add_test(NAME example_julia_tortuosity
+  COMMAND bash "${PROJECT_SOURCE_DIR}/tests/bindings/julia/run_julia.sh"
+          "${CMAKE_CURRENT_SOURCE_DIR}/tortuosity.jl" "${CMAKE_CURRENT_BINARY_DIR}/julia_tortuosity"
+  WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+set_tests_properties(example_julia_tortuosity PROPERTIES
+  SKIP_RETURN_CODE 77
+  ENVIRONMENT "POREBED_LIBRARY=$<TARGET_FILE:porebed>"
+  PASS_REGULAR_EXPRESSION "tau_mean += 1\\.2164"
+  FAIL_REGULAR_EXPRESSION "check FAIL;ERROR: "
+  TIMEOUT 600
+  LABELS "julia")

@@ -31,6 +31,10 @@ bed = bed_from_distribution(gaussian(6.072e-3, 0.3e-3; n_particles = 300), 0.413
 report = generate!(bed, 0.413; options = Dict("seed" => 3))   # the Radius Expansion Method
 report.porosity, properties(bed).S0_carman                    # reached porosity, indirect properties
 write_csv(bed, "bed.csv"); write_vtk(bed, "bed.vtk")          # for PathFinder-style tools, ParaView
+
+t = tortuosity(bed; nx = 50, ny = 50, polylines = true)       # the Path Tracking Method (S0)
+t.summary.tau_mean, t.tau_map[1, 1]                           # mean tau, tau at start (1, 1)
+write_heatmap_svg(t, "tau.svg"); write_paths_vtk(t, "paths.vtk")
 ```
 """
 module PoreBed
@@ -56,6 +60,11 @@ export BED_KEYS
 export RemOptions, RemReport, generate!, rem_option_count, rem_option_keys, rem_option_defaults
 export rem_report_count, rem_report_key
 export REM_REPORT_KEYS
+export PtmOptions, set_variant!, variant, ptm_option_count, ptm_option_keys, ptm_option_defaults
+export ptm_variant_count, ptm_variants, ptm_summary_count, ptm_summary_key, ptm_summary_unit
+export TortuosityResult, PtmSummary, paths, polyline
+export write_map_csv, write_heatmap_svg, write_paths_vtk
+export PTM_SUMMARY_KEYS
 
 # ---- the library ----------------------------------------------------------------------------
 
@@ -200,6 +209,22 @@ The report of a Radius Expansion Method run: a `NamedTuple` of `Float64`s keyed 
 [`PoreBedError`](@ref) of a run that did not converge or was cancelled.
 """
 const RemReport = NamedTuple{REM_REPORT_KEYS,NTuple{PB_REM_REPORT_COUNT,Float64}}
+
+@doc """
+    PTM_SUMMARY_KEYS
+
+Keys of the summary of [`tortuosity`](@ref) (a [`PtmSummary`](@ref)) in output order, as
+`Symbol`s (1-based, like [`ptm_summary_key`](@ref) and [`ptm_summary_unit`](@ref)).
+""" PTM_SUMMARY_KEYS
+
+"""
+    PtmSummary
+
+The summary of a geometric tortuosity run: a `NamedTuple` of `Float64`s keyed by
+[`PTM_SUMMARY_KEYS`](@ref), the `summary` field of a [`TortuosityResult`](@ref) (see
+[`tortuosity`](@ref) for its entries).
+"""
+const PtmSummary = NamedTuple{PTM_SUMMARY_KEYS,NTuple{PB_PTM_SUMMARY_COUNT,Float64}}
 
 @doc """
     CLOSURE_KEYS
@@ -1346,9 +1371,10 @@ constructors above and rarely needed directly.
 mutable struct Bed
     ptr::Ptr{Cvoid}
     generating::Bool   # generate! runs on it (its progress function may call back)
+    readers::Int       # tortuosity runs reading it (their progress functions may call back)
     function Bed(ptr::Ptr{Cvoid})
         ptr == C_NULL && throw(ArgumentError("Bed: the pb_bed handle is NULL"))
-        b = new(ptr, false)
+        b = new(ptr, false, 0)
         finalizer(_destroy!, b)
         return b
     end
@@ -1360,6 +1386,9 @@ function _destroy!(b::Bed)
     b.generating && throw(PoreBedError(PB_ERR_INVALID_HANDLE,
         "PoreBed.close: bed is being generated; return true from the progress function to " *
         "cancel the run, then close the bed"))
+    b.readers > 0 && throw(PoreBedError(PB_ERR_INVALID_HANDLE,
+        "PoreBed.close: bed is being read by tortuosity; return true from the progress function " *
+        "to cancel the run, then close the bed"))
     ptr = b.ptr
     b.ptr = C_NULL
     ptr == C_NULL || @ccall libporebed.pb_bed_destroy(ptr::Ptr{Cvoid})::Cvoid
@@ -1374,7 +1403,7 @@ Base.unsafe_convert(::Type{Ptr{Cvoid}}, b::Bed) = b.ptr
 
 Free the C handle of `bed` now. Idempotent; any later use of `bed` throws a
 [`PoreBedError`](@ref). Refused (`PB_ERR_INVALID_HANDLE`) from the progress function of a
-[`generate!`](@ref) running on `bed`.
+[`generate!`](@ref) or [`tortuosity`](@ref) running on `bed`.
 """
 Base.close(b::Bed) = _destroy!(b)
 
@@ -1833,10 +1862,14 @@ end
 mutable struct _ProgressState
     f::Any
     exception::Any
+    func::String   # the Julia function that runs, named in the trampoline's messages
 end
 
-# The pb_progress_fn of generate!: called by pb_rem_run on the calling thread. Nothing may be
-# thrown back through the C library, so an exception of the Julia function is kept and cancels.
+_ProgressState(f, exception) = _ProgressState(f, exception, "generate!")
+
+# The pb_progress_fn of generate! and tortuosity: called by pb_rem_run and pb_tortuosity_grid on
+# the calling thread. Nothing may be thrown back through the C library, so an exception of the
+# Julia function is kept and cancels.
 function _progress_trampoline(user::Ptr{Cvoid}, fraction::Float64, stage::Cstring)::Int32
     state = unsafe_pointer_to_objref(user)::_ProgressState
     state.exception === nothing || return Int32(1)
@@ -1844,7 +1877,7 @@ function _progress_trampoline(user::Ptr{Cvoid}, fraction::Float64, stage::Cstrin
         verdict = state.f(fraction, stage == C_NULL ? "" : unsafe_string(stage))
         verdict === nothing && return Int32(0)
         verdict isa Bool || throw(ArgumentError(
-            "PoreBed.generate!: the progress function returned $(repr(verdict)); it must return " *
+            "PoreBed.$(state.func): the progress function returned $(repr(verdict)); it must return " *
             "true (cancel), false or nothing (go on)"))
         return verdict ? Int32(1) : Int32(0)
     catch err
@@ -1895,6 +1928,9 @@ function generate!(b::Bed, porosity::Real; options::Union{RemOptions,_OptionSett
     b.generating && throw(PoreBedError(PB_ERR_INVALID_HANDLE,
         "PoreBed.generate!: bed is being generated already (generate! was called again from " *
         "its own progress function)"))
+    b.readers > 0 && throw(PoreBedError(PB_ERR_INVALID_HANDLE,
+        "PoreBed.generate!: bed is being read by tortuosity (generate! was called from the " *
+        "progress function of tortuosity)"))
     if options isa RemOptions
         # A closed one would pass NULL, which the C library reads as "the defaults".
         isopen(options) || throw(PoreBedError(PB_ERR_NULL_POINTER,
@@ -1932,6 +1968,608 @@ function generate!(b::Bed, porosity::Real; options::Union{RemOptions,_OptionSett
 end
 
 _rem_report(buffer::Vector{Float64}) = RemReport(ntuple(i -> buffer[i], Val(PB_REM_REPORT_COUNT)))
+
+# ---- geometric tortuosity: the Path Tracking Method on a regular grid (DESIGN.md section 7) --
+
+"""
+    PtmOptions(settings = (;); variant = nothing, key = value, ...) -> PtmOptions
+
+Options of the Path Tracking Method ([`tortuosity`](@ref)), set by key: every key starts at its
+documented default, which together are rule set `"S0"` with paths along z. `variant` (a rule set
+name, see below) is applied first, then `settings` (an `AbstractDict` or `NamedTuple` of
+key => value), then the other keyword arguments, e.g. `PtmOptions(variant = "S2", threads = 1)`
+or `PtmOptions(Dict("margin" => 1e-3))`. Keys are `String`s or `Symbol`s, values real numbers
+(`true`/`false` count as 1/0). Read and set single options with `options["margin"]` and
+`options["margin"] = 1e-3`; [`set_variant!`](@ref) and [`variant`](@ref) set and name the rule
+set. An unknown key or a value out of range throws a [`PoreBedError`](@ref) naming the key and
+its range.
+
+| key | unit | default | meaning |
+|:--- |:---- |:------- |:------- |
+| `axis` | 1 | 2 | direction of the paths: `PB_AXIS_X` (0), `PB_AXIS_Y` (1) or `PB_AXIS_Z` (2) |
+| `margin` | m | 0 | start points keep this far from the lateral faces of the bed's bounding box |
+| `vertical_start` | 1 | 1 | 1: a path starts on the bottom plane below its first gravity centre and L_0 is the bed depth; 0: it starts at the gravity centre, L_0 measured from there |
+| `particle_choice` | 1 | 0 | start particles and the real location are the nearest by 0: centre distance, 1: surface distance \\|c - p\\| - r |
+| `ideal_location` | 1 | 0 | 0: apex of the regular tetrahedron on the triangle; 1: centre of a sphere of the bed's mean radius touching all three |
+| `end_rule` | 1 | 0 | 0: a path ends when no candidate is left; 1: also as soon as the ideal location plus `end_reach` is at or above the top plane |
+| `end_reach` | mean radii | 0 | added to the ideal location by `end_rule` 1, in [0, 10] |
+| `close_distance` | largest diameters | 2 | a path without a candidate, or whose step would be too long, closes vertically to the top plane when it is this close to it |
+| `step_guard` | largest diameters | 4 | longer steps fail the path (a safety net), in (0, 1000] |
+| `degenerate_tolerance` | 1 | 1e-3 | triangle quality 4 √3 area / Σ edge² below which a triangle is degenerate, in [0, 1) |
+| `start_candidates` | 1 | 16 | nearest particles tried for a first triangle, 3..1000 |
+| `core_fraction` | 1 | 0.1 | f: `tau_core_mean` measures the paths between z_b + f L_0 and z_t - f L_0, in [0, 0.5) |
+| `polylines` | 1 | 0 | 1 keeps every path's points ([`polyline`](@ref), [`write_paths_vtk`](@ref)) |
+| `threads` | 1 | 0 | OpenMP threads, 0 = OpenMP's default; the results are the same for any count |
+
+The named rule sets ([`ptm_variants`](@ref)) set `vertical_start`, `particle_choice` and
+`ideal_location` and leave the other keys alone: `"S0"` (the default: centre distances),
+`"S2"` (no vertical start segment), `"S4"` (surface distances), `"V3"` (ideal location touching
+the three spheres). [`ptm_option_keys`](@ref) and [`ptm_option_defaults`](@ref) list the running
+library's keys and defaults. It owns a C `pb_ptm_options` handle, freed by the garbage collector
+or at once by `close(options)`.
+"""
+mutable struct PtmOptions
+    ptr::Ptr{Cvoid}
+    function PtmOptions(ptr::Ptr{Cvoid})
+        ptr == C_NULL && throw(ArgumentError("PtmOptions: the pb_ptm_options handle is NULL"))
+        o = new(ptr)
+        finalizer(_destroy!, o)
+        return o
+    end
+end
+
+function _destroy!(o::PtmOptions)
+    ptr = o.ptr
+    o.ptr = C_NULL
+    ptr == C_NULL || @ccall libporebed.pb_ptm_options_destroy(ptr::Ptr{Cvoid})::Cvoid
+    return nothing
+end
+
+Base.unsafe_convert(::Type{Ptr{Cvoid}}, o::PtmOptions) = o.ptr
+
+"""
+    close(options::PtmOptions) -> nothing
+
+Free the C handle of `options` now. Idempotent; any later use throws a [`PoreBedError`](@ref).
+"""
+Base.close(o::PtmOptions) = _destroy!(o)
+
+"""
+    isopen(options::PtmOptions) -> Bool
+
+Whether `options` still holds its C handle (it has not been closed).
+"""
+Base.isopen(o::PtmOptions) = o.ptr != C_NULL
+
+Base.show(io::IO, o::PtmOptions) =
+    print(io, "PoreBed.PtmOptions(", isopen(o) ? variant(o) : "closed", ")")
+
+function PtmOptions(settings::_OptionSettings = NamedTuple(); variant = nothing, kwargs...)
+    out = Ref{Ptr{Cvoid}}(C_NULL)
+    _check(@ccall libporebed.pb_ptm_options_create(out::Ref{Ptr{Cvoid}})::Int32)
+    o = PtmOptions(out[])
+    try
+        variant === nothing || set_variant!(o, variant)
+        for (key, value) in pairs(settings)
+            o[key] = value
+        end
+        for (key, value) in kwargs
+            o[key] = value
+        end
+    catch
+        close(o)
+        rethrow()
+    end
+    return o
+end
+
+function Base.setindex!(o::PtmOptions, value, key::Union{AbstractString,Symbol})
+    k = _cstring_arg("PtmOptions", "key", key)
+    value isa Real || throw(PoreBedError(PB_ERR_INVALID_ARGUMENT,
+        "PoreBed.PtmOptions: $k = $(repr(value)) is invalid; it must be a real number"))
+    v = Float64(value)
+    _check(@ccall libporebed.pb_ptm_options_set(o::Ptr{Cvoid}, k::Cstring, v::Float64)::Int32)
+    return o
+end
+
+function Base.getindex(o::PtmOptions, key::Union{AbstractString,Symbol})
+    k = _cstring_arg("PtmOptions", "key", key)
+    value = Ref{Float64}(0.0)
+    _check(@ccall libporebed.pb_ptm_options_get(o::Ptr{Cvoid}, k::Cstring, value::Ref{Float64})::Int32)
+    return value[]
+end
+
+"""
+    set_variant!(options::PtmOptions, name) -> options
+
+Set the rule options of `options` (`vertical_start`, `particle_choice`, `ideal_location`) to the
+named rule set `name` (a `String` or `Symbol`): `"S0"`, `"S2"`, `"S4"` or `"V3"` (see
+[`PtmOptions`](@ref) and [`ptm_variants`](@ref)); the other options are left alone. Another
+name throws a [`PoreBedError`](@ref) (`PB_ERR_INVALID_ARGUMENT`) listing the known ones.
+"""
+function set_variant!(o::PtmOptions, name::Union{AbstractString,Symbol})
+    v = _cstring_arg("set_variant!", "variant", name)
+    _check(@ccall libporebed.pb_ptm_options_set_variant(o::Ptr{Cvoid}, v::Cstring)::Int32)
+    return o
+end
+
+set_variant!(o::PtmOptions, name) = throw(PoreBedError(PB_ERR_INVALID_ARGUMENT,
+    "PoreBed.set_variant!: variant = $(repr(name)) is invalid; it must be the name of a rule set " *
+    "(a String or Symbol such as \"S0\")"))
+
+"""
+    variant(options::PtmOptions) -> String
+
+Name of the rule set that `options` follows: `"S0"`, `"S2"`, `"S4"`, `"V3"`, or `"custom"` when
+its rule options match none of them. A closed `options` throws a [`PoreBedError`](@ref)
+(`PB_ERR_NULL_POINTER`).
+"""
+function variant(o::PtmOptions)
+    # pb_ptm_options_variant returns NULL for NULL options without a status; report it here.
+    isopen(o) || throw(PoreBedError(PB_ERR_NULL_POINTER,
+        "PoreBed.variant: options is NULL (closed); it must be an open PtmOptions"))
+    name = @ccall libporebed.pb_ptm_options_variant(o::Ptr{Cvoid})::Cstring
+    name == C_NULL && throw(PoreBedError(PB_ERR_INTERNAL,
+        "PoreBed.variant: the library names no rule set for these options"))
+    return unsafe_string(name)    # a static string of the library
+end
+
+"""
+    ptm_option_count() -> Int
+
+Number of option keys of the running library (the length of [`ptm_option_keys`](@ref)).
+"""
+ptm_option_count() = Int(@ccall libporebed.pb_ptm_option_count()::Int32)
+
+"""
+    ptm_option_keys() -> Vector{String}
+
+The keys of [`PtmOptions`](@ref) that the running library knows, in its order (alphabetical).
+"""
+function ptm_option_keys()
+    return map(Int32(0):Int32(ptm_option_count() - 1)) do index
+        key = @ccall libporebed.pb_ptm_option_key(index::Int32)::Cstring
+        key == C_NULL && throw(PoreBedError(PB_ERR_INTERNAL,
+            "PoreBed.ptm_option_keys: no key for option $index (0-based)"))
+        unsafe_string(key)    # a static string of the library
+    end
+end
+
+"""
+    ptm_option_defaults() -> Dict{String,Float64}
+
+Every option of [`PtmOptions`](@ref) with its default value (in the units of the table there).
+"""
+function ptm_option_defaults()
+    o = PtmOptions()
+    try
+        return Dict{String,Float64}(key => o[key] for key in ptm_option_keys())
+    finally
+        close(o)
+    end
+end
+
+"""
+    ptm_variant_count() -> Int
+
+Number of named rule sets of the running library (the length of [`ptm_variants`](@ref)).
+"""
+ptm_variant_count() = Int(@ccall libporebed.pb_ptm_variant_count()::Int32)
+
+"""
+    ptm_variants() -> Vector{String}
+
+The named rule sets of the Path Tracking Method that the running library knows, in its order:
+`["S0", "S2", "S4", "V3"]` (see [`PtmOptions`](@ref)).
+"""
+function ptm_variants()
+    return map(Int32(0):Int32(ptm_variant_count() - 1)) do index
+        name = @ccall libporebed.pb_ptm_variant_name(index::Int32)::Cstring
+        name == C_NULL && throw(PoreBedError(PB_ERR_INTERNAL,
+            "PoreBed.ptm_variants: no name for rule set $index (0-based)"))
+        unsafe_string(name)    # a static string of the library
+    end
+end
+
+"""
+    ptm_summary_count() -> Int
+
+Number of values the running library's tortuosity summary has (`PB_PTM_SUMMARY_COUNT` for this
+binding; [`tortuosity`](@ref) keeps the first `PB_PTM_SUMMARY_COUNT`).
+"""
+ptm_summary_count() = Int(@ccall libporebed.pb_ptm_summary_value_count()::Int32)
+
+function _ptm_summary_index(func::AbstractString, i::Integer)
+    n = ptm_summary_count()
+    1 <= i <= n || throw(PoreBedError(PB_ERR_OUT_OF_RANGE,
+        "PoreBed.$func: i = $i is out of range; it must be in 1..$n"))
+    return Int32(i - 1)
+end
+
+"""
+    ptm_summary_key(i::Integer) -> String
+
+Key of summary value `i` (1-based, 1..[`ptm_summary_count()`](@ref)), e.g.
+`ptm_summary_key(1) == "tau_mean"`; the same names as [`PTM_SUMMARY_KEYS`](@ref). An `i` out of
+range throws a [`PoreBedError`](@ref) (`PB_ERR_OUT_OF_RANGE`).
+"""
+function ptm_summary_key(i::Integer)
+    index = _ptm_summary_index("ptm_summary_key", i)
+    return unsafe_string(@ccall libporebed.pb_ptm_summary_key(index::Int32)::Cstring)
+end
+
+"""
+    ptm_summary_unit(i::Integer) -> String
+
+SI unit of summary value `i` (1-based), e.g. `"m"` for `length_mean`, `"1"` for a dimensionless
+value. An `i` out of range throws a [`PoreBedError`](@ref) (`PB_ERR_OUT_OF_RANGE`).
+"""
+function ptm_summary_unit(i::Integer)
+    index = _ptm_summary_index("ptm_summary_unit", i)
+    return unsafe_string(@ccall libporebed.pb_ptm_summary_unit(index::Int32)::Cstring)
+end
+
+const _PTM_AXES = (x = PB_AXIS_X, y = PB_AXIS_Y, z = PB_AXIS_Z)
+
+# The pb_ptm_axis value of the `axis` keyword: :x, :y, :z (or "x", ...), or a PB_AXIS_* value.
+function _ptm_axis(func::AbstractString, axis)
+    if axis isa Union{Symbol,AbstractString}
+        name = Symbol(axis)
+        haskey(_PTM_AXES, name) && return _PTM_AXES[name]
+    elseif axis isa Integer && !(axis isa Bool)
+        return _cint(Int32, func, "axis", axis)    # the C library checks 0..2
+    end
+    throw(PoreBedError(PB_ERR_INVALID_ARGUMENT,
+        "PoreBed.$func: axis = $(repr(axis)) is invalid; it must be :x, :y or :z (or PB_AXIS_X, " *
+        "PB_AXIS_Y, PB_AXIS_Z)"))
+end
+
+_ptm_axis_name(value::Real) = value == PB_AXIS_X ? :x : value == PB_AXIS_Y ? :y : :z
+
+"""
+    TortuosityResult
+
+What [`tortuosity`](@ref) computed on a regular nx × ny grid of start points. Fields (copied
+into Julia, so they stay after `close`):
+
+- `tau_map::Matrix{Float64}` — nx × ny: `tau_map[i, j]` is τ of start point (i, j) (1-based),
+  `NaN` where its path failed; i runs along the first lateral axis, j along the second (x and y
+  for paths along z; see [`tortuosity`](@ref))
+- `summary::PtmSummary` — the summary, keyed by [`PTM_SUMMARY_KEYS`](@ref)
+- `nx`, `ny` — the grid size; `axis` — `:x`, `:y` or `:z`, the direction of the paths
+- `traced_paths` — the number of distinct paths traced, ok or failed (start points on one
+  first triangle share a path; `summary.distinct_paths` counts the ok ones only)
+- `has_polylines` — whether the run kept every path's points (`polylines = true`)
+
+[`paths`](@ref), [`polyline`](@ref), [`write_map_csv`](@ref), [`write_heatmap_svg`](@ref) and
+[`write_paths_vtk`](@ref) read the C `pb_ptm_result` handle it owns, freed by the garbage
+collector or at once by `close(result)`; after that they throw a [`PoreBedError`](@ref)
+(`PB_ERR_NULL_POINTER`, "result is NULL").
+
+`TortuosityResult(ptr::Ptr{Cvoid}, axis::Symbol)` takes ownership of a `pb_ptm_result*` made by
+the C library for paths along `axis` (which the handle does not record); it is called by
+[`tortuosity`](@ref) and rarely needed directly.
+"""
+mutable struct TortuosityResult
+    ptr::Ptr{Cvoid}
+    nx::Int
+    ny::Int
+    axis::Symbol
+    traced_paths::Int
+    has_polylines::Bool
+    tau_map::Matrix{Float64}
+    summary::PtmSummary
+    function TortuosityResult(ptr::Ptr{Cvoid}, axis::Symbol)
+        ptr == C_NULL && throw(ArgumentError("TortuosityResult: the pb_ptm_result handle is NULL"))
+        r = new(ptr, 0, 0, axis, 0, false, Matrix{Float64}(undef, 0, 0),
+                PtmSummary(ntuple(_ -> NaN, Val(PB_PTM_SUMMARY_COUNT))))
+        finalizer(_destroy!, r)
+        try
+            i = info(r)
+            r.nx, r.ny = i.nx, i.ny
+            r.traced_paths, r.has_polylines = i.traced_paths, i.has_polylines
+            # C's map[i + nx j] (0-based i, j) is tau_map[i+1, j+1]: the same column-major layout.
+            tau_map = Matrix{Float64}(undef, r.nx, r.ny)
+            _check(@ccall libporebed.pb_ptm_result_get_map(r::Ptr{Cvoid}, Int64(length(tau_map))::Int64, tau_map::Ptr{Float64})::Int32)
+            r.tau_map = tau_map
+            # Room for every value the running library writes (maybe more than this binding knows).
+            capacity = max(PB_PTM_SUMMARY_COUNT, ptm_summary_count())
+            buffer = Vector{Float64}(undef, capacity)
+            _check(@ccall libporebed.pb_ptm_result_get_summary(r::Ptr{Cvoid}, Int32(capacity)::Int32, buffer::Ptr{Float64})::Int32)
+            r.summary = PtmSummary(ntuple(k -> buffer[k], Val(PB_PTM_SUMMARY_COUNT)))
+        catch
+            _destroy!(r)
+            rethrow()
+        end
+        return r
+    end
+end
+
+function _destroy!(r::TortuosityResult)
+    ptr = r.ptr
+    r.ptr = C_NULL
+    ptr == C_NULL || @ccall libporebed.pb_ptm_result_destroy(ptr::Ptr{Cvoid})::Cvoid
+    return nothing
+end
+
+Base.unsafe_convert(::Type{Ptr{Cvoid}}, r::TortuosityResult) = r.ptr
+
+"""
+    close(result::TortuosityResult) -> nothing
+
+Free the C handle of `result` now. Idempotent; `result.tau_map`, `result.summary` and the other
+fields stay, but [`paths`](@ref), [`polyline`](@ref) and the writers throw a
+[`PoreBedError`](@ref) afterwards.
+"""
+Base.close(r::TortuosityResult) = _destroy!(r)
+
+"""
+    isopen(result::TortuosityResult) -> Bool
+
+Whether `result` still holds its C handle (it has not been closed).
+"""
+Base.isopen(r::TortuosityResult) = r.ptr != C_NULL
+
+function Base.show(io::IO, r::TortuosityResult)
+    s = r.summary
+    ok = isinteger(s.paths_ok) ? Int(s.paths_ok) : s.paths_ok
+    print(io, "PoreBed.TortuosityResult(", r.nx, " × ", r.ny, " start points, paths along ",
+          r.axis, ", ", ok, " ok, tau_mean = ", round(s.tau_mean; sigdigits = 5),
+          isopen(r) ? "" : ", closed", ")")
+end
+
+"""
+    info(result::TortuosityResult) -> (; nx::Int, ny::Int, traced_paths::Int, has_polylines::Bool)
+
+Size of `result`, read from its C handle: the grid, the number of distinct paths traced (ok or
+failed) and whether the run kept every path's points.
+"""
+function info(r::TortuosityResult)
+    nx, ny, traced, has_polylines = Ref{Int32}(0), Ref{Int32}(0), Ref{Int64}(0), Ref{Int32}(0)
+    _check(@ccall libporebed.pb_ptm_result_info(r::Ptr{Cvoid}, nx::Ref{Int32}, ny::Ref{Int32}, traced::Ref{Int64}, has_polylines::Ref{Int32})::Int32)
+    return (nx = Int(nx[]), ny = Int(ny[]), traced_paths = Int(traced[]),
+            has_polylines = has_polylines[] != 0)
+end
+
+"""
+    paths(result::TortuosityResult) -> NamedTuple
+
+Per start point records of `result`, each a new array indexed by the start point's linear index
+`s = i + nx (j - 1)` (1-based i, j, so `s` runs fastest along i: `LinearIndices((nx, ny))[i, j]`,
+and `reshape(paths(result).tau, nx, ny)` is `result.tau_map`). Sphere and path numbers are
+1-based, like the columns of [`centers`](@ref):
+
+| field | type | meaning |
+|:----- |:---- |:------- |
+| `status` | `Vector{Int32}` | `PB_PATH_OK`, `PB_PATH_START_FAILURE`, `PB_PATH_NO_CANDIDATE`, `PB_PATH_DEGENERATE` or `PB_PATH_STEP_GUARD` |
+| `path_id` | `Vector{Int}` | its distinct path, 1..`result.traced_paths`; 0 for a start failure |
+| `tau` | `Vector{Float64}` | τ = L_p / L_0 [1], `NaN` unless ok |
+| `length` | `Vector{Float64}` | path length L_p [m] (as far as it got, for a failed path; 0 for a start failure) |
+| `steps` | `Vector{Int}` | tetrahedral steps taken |
+| `triangles` | `Matrix{Int}` 3 × n | the spheres of the first triangle, ascending; 0 for a start failure |
+| `start_points` | `Matrix{Float64}` 3 × n | first point (x, y, z) of the path [m], bed coordinates (the grid point itself for a start failure) |
+| `end_points` | `Matrix{Float64}` 3 × n | last point of the path [m] (the grid point itself for a start failure) |
+
+Start points on the same first triangle share one path and so have equal records.
+"""
+function paths(r::TortuosityResult)
+    n = r.nx * r.ny
+    status = Vector{Int32}(undef, n)
+    path_id = Vector{Int64}(undef, n)
+    tau = Vector{Float64}(undef, n)
+    len = Vector{Float64}(undef, n)
+    steps = Vector{Int64}(undef, n)
+    triangles = Matrix{Int64}(undef, 3, n)
+    start_points = Matrix{Float64}(undef, 3, n)
+    end_points = Matrix{Float64}(undef, 3, n)
+    _check(@ccall libporebed.pb_ptm_result_get_paths(r::Ptr{Cvoid}, Int64(n)::Int64, status::Ptr{Int32}, path_id::Ptr{Int64}, tau::Ptr{Float64}, len::Ptr{Float64}, steps::Ptr{Int64}, triangles::Ptr{Int64}, start_points::Ptr{Float64}, end_points::Ptr{Float64})::Int32)
+    path_id .+= 1      # 0-based, -1 for a start failure -> 1-based, 0
+    triangles .+= 1
+    return (status = status, path_id = path_id, tau = tau, length = len, steps = steps,
+            triangles = triangles, start_points = start_points, end_points = end_points)
+end
+
+"""
+    polyline(result::TortuosityResult, i::Integer, j::Integer) -> Matrix{Float64}
+    polyline(result::TortuosityResult, s::Integer) -> Matrix{Float64}
+
+The points of the path from start point (i, j) (1-based, as `result.tau_map[i, j]`), or from
+linear start index `s = i + nx (j - 1)` (as [`paths`](@ref)), as a 3 × k matrix whose columns
+are (x, y, z) [m] in bed coordinates, from the bottom plane up; 3 × 0 for a start failure. The
+run must have kept them (`tortuosity(...; polylines = true)`), otherwise it throws a
+[`PoreBedError`](@ref) `PB_ERR_UNSUPPORTED`; an index outside the grid `PB_ERR_OUT_OF_RANGE`.
+"""
+function polyline(r::TortuosityResult, i::Integer, j::Integer)
+    1 <= i <= r.nx || throw(PoreBedError(PB_ERR_OUT_OF_RANGE,
+        "PoreBed.polyline: i = $i is out of range; it must be in 1..$(r.nx)"))
+    1 <= j <= r.ny || throw(PoreBedError(PB_ERR_OUT_OF_RANGE,
+        "PoreBed.polyline: j = $j is out of range; it must be in 1..$(r.ny)"))
+    return _polyline(r, Int64(i - 1) + Int64(r.nx) * Int64(j - 1))
+end
+
+function polyline(r::TortuosityResult, s::Integer)
+    n = r.nx * r.ny
+    1 <= s <= n || throw(PoreBedError(PB_ERR_OUT_OF_RANGE,
+        "PoreBed.polyline: s = $s is out of range; it must be in 1..$n"))
+    return _polyline(r, Int64(s - 1))
+end
+
+function _polyline(r::TortuosityResult, start::Int64)
+    # A size query (NULL points), then the fill.
+    n_points = Ref{Int64}(0)
+    _check(@ccall libporebed.pb_ptm_result_get_polyline(r::Ptr{Cvoid}, start::Int64, Int64(0)::Int64, C_NULL::Ptr{Float64}, n_points::Ref{Int64})::Int32)
+    points = Matrix{Float64}(undef, 3, n_points[])
+    n_points[] == 0 && return points    # a start failure has no points
+    _check(@ccall libporebed.pb_ptm_result_get_polyline(r::Ptr{Cvoid}, start::Int64, Int64(size(points, 2))::Int64, points::Ptr{Float64}, n_points::Ref{Int64})::Int32)
+    return points
+end
+
+"""
+    write_map_csv(result::TortuosityResult, path::AbstractString) -> String
+
+Write the tau map of `result` to `path` as CSV: a comment line, the header
+`i,j,x,y,z,tau,status,path_id`, then one row per start point with its **0-based** grid indices
+(`result.tau_map[i+1, j+1]`), its coordinates on the bottom plane [m] in bed coordinates, τ
+(`nan` for a failed path), its `pb_path_status` and its 0-based distinct path (-1 for a start
+failure). Written atomically (temporary name, then renamed). Returns `path`; `PB_ERR_IO` if it
+cannot be written.
+"""
+function write_map_csv(r::TortuosityResult, path::AbstractString)
+    p = _cstring_arg("write_map_csv", "path", path)
+    _check(@ccall libporebed.pb_ptm_result_write_map_csv(r::Ptr{Cvoid}, p::Cstring)::Int32)
+    return p
+end
+
+"""
+    write_heatmap_svg(result::TortuosityResult, path::AbstractString) -> String
+
+Write the tau map of `result` to `path` as an SVG heat map like the paper's Fig. 16: one cell
+per start point (i to the right, j upwards), a colour scale with its range, failed paths grey.
+Written atomically. Returns `path`; `PB_ERR_IO` if it cannot be written.
+"""
+function write_heatmap_svg(r::TortuosityResult, path::AbstractString)
+    p = _cstring_arg("write_heatmap_svg", "path", path)
+    _check(@ccall libporebed.pb_ptm_result_write_heatmap_svg(r::Ptr{Cvoid}, p::Cstring)::Int32)
+    return p
+end
+
+"""
+    write_paths_vtk(result::TortuosityResult, path::AbstractString) -> String
+
+Write the distinct ok paths of `result` to `path` as legacy VTK PolyData lines for ParaView, with
+the cell arrays `tau` and `starts` (the number of start points sharing each path). Written
+atomically. The run must have kept the polylines (`polylines = true`), otherwise it throws a
+[`PoreBedError`](@ref) `PB_ERR_UNSUPPORTED`. Returns `path`.
+"""
+function write_paths_vtk(r::TortuosityResult, path::AbstractString)
+    p = _cstring_arg("write_paths_vtk", "path", path)
+    _check(@ccall libporebed.pb_ptm_result_write_paths_vtk(r::Ptr{Cvoid}, p::Cstring)::Int32)
+    return p
+end
+
+"""
+    tortuosity(bed::Bed; nx = 100, ny = 100, variant = "S0", axis = :z, options = Dict(),
+               progress = nothing, polylines = false) -> TortuosityResult
+
+Geometric tortuosity of `bed` by the Path Tracking Method on a regular grid (paper sections
+2.2.3 and 3.5): nx × ny cell-centred start points on the bottom plane z_b = min(z - r), inside
+the lateral extent of the sphere surfaces (less the `margin` option), one path from each up
+through the tetrahedral structures of the spheres to the top plane z_t = max(z + r), and
+τ = L_p / L_0 for each. The bed needs at least 4 spheres with distinct centres. The results are
+the same, bit for bit, for any number of threads.
+
+- `nx`, `ny` — the grid, each 1..100000 with nx ny <= 10^9 (the paper: 100 × 100)
+- `variant` — the rule set, `"S0"`, `"S2"`, `"S4"` or `"V3"` (a `String` or `Symbol`; see
+  [`PtmOptions`](@ref))
+- `axis` — direction of the paths: `:x`, `:y` or `:z` (or `PB_AXIS_X`, `PB_AXIS_Y`,
+  `PB_AXIS_Z`)
+- `options` — an `AbstractDict`/`NamedTuple` of further option key => value (e.g.
+  `Dict("threads" => 1, "margin" => 1e-3)`), applied after `variant`, `axis` and `polylines`,
+  so its entries win; or a [`PtmOptions`](@ref), which then holds every option and is used as it
+  is: `variant`, `axis` and `polylines` must keep their defaults (set them in the `PtmOptions`).
+  The options are copied for the run, so `options` may be changed or closed meanwhile.
+- `progress` — `nothing`, or a function `(fraction::Float64, stage::String) -> Bool` called now
+  and then on the calling task, with `fraction` in [0, 1] and `stage` `"start points"`,
+  `"paths"` or, at the end, `"done"`; returning `true` cancels the run, `false` or `nothing`
+  goes on (at `"done"` the run is over and the value is ignored). An exception it throws (an
+  `InterruptException` included) cancels the run and is rethrown by `tortuosity` once the run
+  has stopped (also one thrown at `"done"`, whose result is then discarded). It may read `bed`
+  but not close it or run [`generate!`](@ref) on it (both are refused); it should not wait on
+  other tasks (`sleep`, `wait`, `take!`); printing is fine.
+- `polylines` — `true` keeps every path's points for [`polyline`](@ref) and
+  [`write_paths_vtk`](@ref)
+
+Returns a [`TortuosityResult`](@ref): `result.tau_map[i, j]` is τ of start point (i, j), `NaN`
+where the path failed, with i along the first and j along the second lateral axis of the cyclic
+frame — (x, y) for paths along z, (y, z) along x, (z, x) along y — at
+u_i = u_min + margin + (i - 1/2) Δu, Δu = (u_max - u_min - 2 margin) / nx (the same for j), where
+u_min and u_max bound the sphere surfaces. `result.summary` holds, keyed by
+[`PTM_SUMMARY_KEYS`](@ref): `tau_mean`, `tau_sd`, `tau_min`, `tau_max`, `tau_median` (over the
+ok start points), `tau_factor` (= tau_mean²), `tau_core_mean`, `tau_core_sd` (the core between
+z_b + f L_0 and z_t - f L_0, f = `core_fraction`), the counts `paths`, `paths_ok`,
+`paths_failed`, `failed_start`, `failed_no_candidate`, `failed_degenerate`,
+`failed_step_guard`, `distinct_paths` (ok ones), `length_mean` [m], `depth` L_0 [m], `z_bottom`,
+`z_top` [m] (along the axis), `steps_mean` and `threads`; NaN statistics when no path is ok.
+[`paths`](@ref) gives the per start point records.
+
+Failures throw a [`PoreBedError`](@ref): fewer than 4 spheres, coinciding centres or an option
+out of range `PB_ERR_INVALID_ARGUMENT`/`PB_ERR_OUT_OF_RANGE`, a cancelled run
+`PB_ERR_CANCELLED` (no result is made).
+"""
+function tortuosity(b::Bed; nx::Integer = 100, ny::Integer = 100, variant = "S0", axis = :z,
+                    options::Union{PtmOptions,_OptionSettings,Nothing} = Dict{String,Float64}(),
+                    progress = nothing, polylines = false)
+    nx32 = _cint(Int32, "tortuosity", "nx", nx)
+    ny32 = _cint(Int32, "tortuosity", "ny", ny)
+    polylines isa Bool || throw(PoreBedError(PB_ERR_INVALID_ARGUMENT,
+        "PoreBed.tortuosity: polylines = $(repr(polylines)) is invalid; it must be true or false"))
+    axis_value = _ptm_axis("tortuosity", axis)
+    if options isa PtmOptions
+        isopen(options) || throw(PoreBedError(PB_ERR_NULL_POINTER,
+            "PoreBed.tortuosity: options is closed; it must be an open PtmOptions"))
+        variant_name = variant isa Union{AbstractString,Symbol} ? String(variant) : variant
+        keywords = (("variant", variant, isequal(variant_name, "S0")),
+                    ("axis", axis, axis_value == PB_AXIS_Z), ("polylines", polylines, !polylines))
+        for (name, given, is_default) in keywords
+            is_default || throw(PoreBedError(PB_ERR_INVALID_ARGUMENT,
+                "PoreBed.tortuosity: $name = $(repr(given)) cannot be combined with a " *
+                "PtmOptions; set it in the PtmOptions instead"))
+        end
+    end
+    # A private copy of the options: the progress function cannot close or change what the run
+    # reads.
+    opts = PtmOptions()
+    try
+        if options isa PtmOptions
+            for key in ptm_option_keys()
+                opts[key] = options[key]
+            end
+        else
+            set_variant!(opts, variant)
+            opts["axis"] = axis_value
+            opts["polylines"] = polylines
+            if options !== nothing
+                for (key, value) in pairs(options)
+                    opts[key] = value
+                end
+            end
+        end
+    catch
+        close(opts)
+        rethrow()
+    end
+    axis_name = _ptm_axis_name(opts["axis"])
+    state = _ProgressState(progress, nothing, "tortuosity")
+    out = Ref{Ptr{Cvoid}}(C_NULL)
+    status = PB_OK
+    message = ""
+    b.readers += 1
+    try
+        GC.@preserve opts state begin
+            callback = progress === nothing ? C_NULL : @cfunction(_progress_trampoline, Int32, (Ptr{Cvoid}, Float64, Cstring))
+            user = progress === nothing ? C_NULL : pointer_from_objref(state)
+            # No map or summary buffers: they are read from the result handle, once nx and ny
+            # have been checked.
+            status = @ccall libporebed.pb_tortuosity_grid(b::Ptr{Cvoid}, nx32::Int32, ny32::Int32, opts::Ptr{Cvoid}, callback::Ptr{Cvoid}, user::Ptr{Cvoid}, Int64(0)::Int64, C_NULL::Ptr{Float64}, Int32(0)::Int32, C_NULL::Ptr{Float64}, out::Ref{Ptr{Cvoid}})::Int32
+            # At once, before anything can yield: the message of this thread's failed call.
+            status == PB_OK || (message = last_error())
+        end
+    finally
+        b.readers -= 1
+        close(opts)
+    end
+    if status != PB_OK
+        state.exception === nothing || throw(state.exception)
+        isempty(message) && (message = status_string(status))
+        throw(PoreBedError(status, status_name(status), message, nothing))
+    end
+    result = TortuosityResult(out[], axis_name)
+    if state.exception !== nothing    # thrown at "done", too late to cancel the run
+        close(result)
+        throw(state.exception)
+    end
+    return result
+end
 
 # ---- load-time checks -----------------------------------------------------------------------
 

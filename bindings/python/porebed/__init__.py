@@ -197,7 +197,7 @@ from .ptm import (TortuosityResult, path_status_name, ptm_option_defaults,  # no
                   tortuosity_grid)
 
 __all__ = sorted(set(_constant_names) | set(distribution.__all__) | set(fitting.__all__)
-                 | set(closures.__all__) | set(beds.__all__) | set(_ptm.__all__) | {
+                 | set(closures.__all__) | set(beds.__all__) | set(ptm.__all__) | {
     "Error", "VersionInfo", "HEADER_VERSION",
     "version", "version_string", "abi_version", "build_info", "status_name", "status_string",
     "last_error", "clear_error", "set_log_callback",

@@ -895,7 +895,7 @@ PB_API const char* pb_rem_report_key(int32_t index);
  */
 typedef struct pb_ptm_options_s pb_ptm_options;
 
-/** New options with every default (rule set S0, paths along z, 100 x 100 is the caller's grid). */
+/** New options with every default: rule set S0, paths along z, no margin. */
 PB_API pb_status pb_ptm_options_create(pb_ptm_options** out);
 
 /** Destroy options. NULL is accepted. */
@@ -961,8 +961,10 @@ typedef struct pb_ptm_result_s pb_ptm_result;
  * Results are identical, bit for bit, for any number of threads.
  * @param nx, ny    grid size, each 1..100000, nx * ny <= 10^9 (the paper: 100 x 100)
  * @param options   NULL for the defaults (rule set S0, axis z)
- * @param progress  NULL, or called now and then with the fraction done; non-zero cancels
- *                  (::PB_ERR_CANCELLED, nothing is written)
+ * @param progress  NULL, or called now and then with the fraction done and a stage ("start
+ *                  points", "paths"); non-zero cancels (::PB_ERR_CANCELLED, nothing is
+ *                  written). The last call, stage "done" at 1, comes when all is computed: its
+ *                  return value is ignored.
  * @param map_capacity  length of @p tau_map, >= nx * ny (ignored when tau_map is NULL)
  * @param tau_map   NULL, or receives tau of start point (i, j) at [i + nx * j] (i fastest: an
  *                  (nx, ny) Fortran array), NaN where the path failed. i and j run along the
@@ -972,6 +974,7 @@ typedef struct pb_ptm_result_s pb_ptm_result;
  * @param summary   NULL, or receives the ::pb_ptm_summary_value values
  * @param result    NULL, or receives a result handle (destroy with pb_ptm_result_destroy());
  *                  set to NULL when the call fails
+ * @return ::PB_ERR_RESOURCE_LIMIT for nx * ny > 10^9 or a bed above 2^31 spheres
  */
 PB_API pb_status pb_tortuosity_grid(const pb_bed* bed, int32_t nx, int32_t ny, const pb_ptm_options* options,
                                     pb_progress_fn progress, void* user, int64_t map_capacity,

@@ -6,7 +6,11 @@
 ! closures (Ergun against its formula, Kozeny-Carman, the runtime closure, the OpenFOAM entry,
 ! the tortuosity correlations), beds and the Radius Expansion Method (a 300-sphere bed packed to
 ! porosity 0.45, its indirect properties, a CSV round trip, a cancelling progress callback, an
-! unreachable target), the log callback, and a matrix of bad inputs: each must return
+! unreachable target), the geometric tortuosity by the Path Tracking Method (a 7 x 5 grid on a
+! perturbed 6 x 6 x 10 lattice: the tau map's orientation against the per start point records,
+! the summary against the map, one thread against two, polylines against the bottom and top
+! planes, the three files, a cancelling progress callback), the log callback, and a matrix of
+! bad inputs: each must return
 ! the documented status, leave a message naming the argument, reach the log callback once at
 ! PB_LOG_ERROR, and leave the program running with previously created handles still usable.
 ! Stops with `error stop` only when a check failed (after running every check).
@@ -96,12 +100,19 @@ program test_fortran_binding
   integer(c_int64_t), parameter :: bed_n = 300
 
   integer :: n_failures = 0, n_cases = 0, errors_before = 0, n_psd_cases = 0, n_fit_cases = 0
+  integer :: n_bed_cases = 0
   type(log_record), target :: logrec
   type(progress_record), target :: progrec
   type(pb_psd) :: good, bad, unset, other
   type(pb_fit) :: goodfit, badfit, unsetfit
   type(pb_bed) :: goodbed, badbed, unsetbed, periodicbed
   type(pb_rem_options) :: goodopts, badopts, unsetopts
+  ! The tortuosity tests: the perturbed lattice, a 7 x 5 grid on it (rule set S0, one thread,
+  ! polylines kept) and its options.
+  integer(c_int32_t), parameter :: ptm_nx = 7, ptm_ny = 5
+  type(pb_bed) :: latticebed
+  type(pb_ptm_options) :: goodptmopts, unsetptmopts
+  type(pb_ptm_result) :: goodptm, badptm, unsetptm
   character(len=:), allocatable :: tmp_prefix  ! prefix of this run's temporary files
   real(c_double) :: nan, inf
   real(c_double) :: ref_vs           ! solid volume of `good` at the paper's parameters
@@ -116,12 +127,15 @@ program test_fortran_binding
   call test_fit()
   call test_closures()
   call test_beds_and_rem()
+  call test_tortuosity()
   call test_log_callback()
   call test_bad_inputs()
   n_psd_cases = n_cases
   call test_bad_fit_closure_inputs()
   n_fit_cases = n_cases - n_psd_cases
   call test_bad_bed_rem_inputs()
+  n_bed_cases = n_cases - n_psd_cases - n_fit_cases
+  call test_bad_ptm_inputs()
 
   if (allocated(tmp_prefix)) deallocate(tmp_prefix)  ! main-program data is never freed implicitly
   call pb_psd_destroy(good)
@@ -141,10 +155,19 @@ program test_fortran_binding
   call check(.not. c_associated(goodopts%ptr), 'pb_rem_options_destroy resets the handle')
   call pb_rem_options_destroy(goodopts)  ! unset now: ignored
   call pb_rem_options_destroy(unsetopts)
+  call pb_ptm_result_destroy(goodptm)
+  call check(.not. c_associated(goodptm%ptr), 'pb_ptm_result_destroy resets the handle')
+  call pb_ptm_result_destroy(goodptm)  ! unset now: ignored
+  call pb_ptm_result_destroy(unsetptm)
+  call pb_ptm_options_destroy(goodptmopts)
+  call check(.not. c_associated(goodptmopts%ptr), 'pb_ptm_options_destroy resets the handle')
+  call pb_ptm_options_destroy(unsetptmopts)
+  call pb_bed_destroy(latticebed)
 
-  write(*, '(a, i0, a, i0, a, i0, a, i0, a)') 'fortran bad-input matrix: ', n_cases, ' cases (', &
-    n_psd_cases, ' distributions and direct properties, ', n_fit_cases, &
-    ' fits and closures, ', n_cases - n_psd_cases - n_fit_cases, ' beds and REM), 0 crashes'
+  write(*, '(a, i0, a, i0, a, i0, a, i0, a, i0, a)') 'fortran bad-input matrix: ', n_cases, &
+    ' cases (', n_psd_cases, ' distributions and direct properties, ', n_fit_cases, &
+    ' fits and closures, ', n_bed_cases, ' beds and REM, ', &
+    n_cases - n_psd_cases - n_fit_cases - n_bed_cases, ' tortuosity), 0 crashes'
   if (n_failures > 0) then
     write(error_unit, '(i0, a)') n_failures, ' check(s) FAILED'
     error stop 1
@@ -221,6 +244,7 @@ contains
     call check(.not. c_associated(badfit%ptr), what // ': a failed fit left a handle set')
     call check(.not. c_associated(badbed%ptr), what // ': a failed bed create left a handle set')
     call check(.not. c_associated(badopts%ptr), what // ': failed options left a handle set')
+    call check(.not. c_associated(badptm%ptr), what // ': a failed grid left a result set')
     call check_good_handle(what)
     call pb_clear_error()
     errors_before = logrec%errors
@@ -230,7 +254,7 @@ contains
     character(len=*), intent(in) :: what
     integer(c_int64_t) :: n_bins
     real(c_double) :: values(PB_DIRECT_COUNT)
-    integer(c_int32_t) :: status, best
+    integer(c_int32_t) :: status, best, nx
 
     call pb_psd_info(good, n_bins=n_bins, ierr=status)
     call check(status == PB_OK .and. n_bins == n_f, what // ': good handle broken (info)')
@@ -248,6 +272,11 @@ contains
       call pb_bed_info(goodbed, n=n_bins, ierr=status)
       call check(status == PB_OK .and. n_bins == bed_n, what // ': good bed broken (info)')
     end if
+    if (c_associated(goodptm%ptr)) then
+      nx = -1
+      call pb_ptm_result_info(goodptm, nx=nx, ierr=status)
+      call check(status == PB_OK .and. nx == ptm_nx, what // ': good tortuosity result broken')
+    end if
   end subroutine check_good_handle
 
   ! A refusal by the binding itself (C not called): the status, no message, nothing logged,
@@ -263,6 +292,7 @@ contains
     call check(logrec%errors == errors_before, what // ': was logged')
     call check(.not. c_associated(badfit%ptr), what // ': left a fit handle')
     call check(.not. c_associated(badbed%ptr), what // ': left a bed handle')
+    call check(.not. c_associated(badptm%ptr), what // ': left a result handle')
     call check_good_handle(what)
     errors_before = logrec%errors
   end subroutine expect_refusal
@@ -1567,6 +1597,475 @@ contains
   end subroutine test_beds_and_rem
 
   ! ---------------------------------------------------------------------------------------
+  ! geometric tortuosity: Path Tracking Method, Regular Grid Method
+  ! ---------------------------------------------------------------------------------------
+
+  ! The bed of the tortuosity tests: a 6 x 6 x 10 simple cubic lattice of spheres of radius
+  ! 1 mm, spacing 2 mm, centres (2 mm m + 1 mm, 2 mm j + 1 mm, 2 mm k + 1 mm), each displaced
+  ! by 50 um (sin(1.3 i), sin(2.1 i), sin(0.7 i)) with i = 1, 2, ... the running index (k, the
+  ! layer, outermost; m, along x, innermost), in a 12 x 12 x 20 mm box.
+  subroutine make_lattice_bed(bed)
+    type(pb_bed), intent(out) :: bed
+    real(c_double) :: centers(3, 360), radii(360)
+    integer :: i, j, k, m
+
+    i = 0
+    do k = 0, 9
+      do j = 0, 5
+        do m = 0, 5
+          i = i + 1
+          centers(1, i) = 2e-3_c_double * m + 1e-3_c_double + 5e-5_c_double * sin(1.3_c_double * i)
+          centers(2, i) = 2e-3_c_double * j + 1e-3_c_double + 5e-5_c_double * sin(2.1_c_double * i)
+          centers(3, i) = 2e-3_c_double * k + 1e-3_c_double + 5e-5_c_double * sin(0.7_c_double * i)
+        end do
+      end do
+    end do
+    radii = 1e-3_c_double
+    call pb_bed_create_from_arrays(centers, radii, 12e-3_c_double, 12e-3_c_double, &
+                                   20e-3_c_double, 0, bed, ierr)
+    call require_ok('pb_bed_create_from_arrays (lattice)')
+  end subroutine make_lattice_bed
+
+  ! a == b element by element, NaN equal to NaN.
+  logical function same_map(a, b)
+    real(c_double), intent(in) :: a(:, :), b(:, :)
+    same_map = all(shape(a) == shape(b))
+    if (same_map) same_map = all(a == b .or. (a /= a .and. b /= b))
+  end function same_map
+
+  ! Number of lines of a text file (-1 if it cannot be read).
+  integer function line_count(path)
+    character(len=*), intent(in) :: path
+    character(len=16) :: buf
+    integer :: unit, ios
+
+    line_count = -1
+    open(newunit=unit, file=path, status='old', action='read', iostat=ios)
+    if (ios /= 0) return
+    line_count = 0
+    do
+      read(unit, '(a)', iostat=ios) buf
+      if (ios /= 0) exit
+      line_count = line_count + 1
+    end do
+    close(unit)
+  end function line_count
+
+  subroutine test_tortuosity()
+    ! Start points of the grid (i along x, j along y), and the values the CLI gives for this
+    ! bed (`porebed tortuosity --grid 7x5` on its CSV), rule set S0 along z.
+    real(c_double), parameter :: ref_tau_mean = 1.2287905989271961_c_double
+    real(c_double), parameter :: ref_tau_11 = 1.1982484260362238_c_double
+    real(c_double), parameter :: ref_tau_21 = 1.2124434199034535_c_double
+    real(c_double), parameter :: ref_tau_12 = 1.3433897850104504_c_double
+    real(c_double), parameter :: ref_tau_75 = 1.2189511174922976_c_double
+    real(c_double), parameter :: ref_tau_s2 = 1.241393573016007_c_double
+    integer(c_int32_t), parameter :: nx = ptm_nx, ny = ptm_ny
+    integer(c_int64_t), parameter :: n = int(nx, c_int64_t) * ny
+    real(c_double) :: tau(nx, ny), tau2(nx, ny), big(nx + 2, ny + 1), value, mean, z_b, z_t
+    real(c_double) :: summary(PB_PTM_SUMMARY_COUNT), summary2(PB_PTM_SUMMARY_COUNT)
+    real(c_double) :: tau_p(n), length(n), start_points(3, n), end_points(3, n), seg
+    integer(c_int32_t) :: status(n), i, rnx, rny
+    integer(c_int64_t) :: path_id(n), steps(n), triangles(3, n), distinct, n_points, k
+    real(c_double), allocatable :: points(:, :), more(:, :)
+    real(c_double) :: strided(2 * n), strided3(4, 2 * n)
+    type(pb_ptm_options) :: opts2
+    type(pb_ptm_result) :: other_result
+    character(len=:), allocatable :: key, path
+    logical :: found_axis, found_polylines, has_polylines
+    character(len=2), parameter :: variants(4) = ['S0', 'S2', 'S4', 'V3']
+    character(len=256) :: line
+    real(c_double) :: x, y, z, t
+    integer :: unit, ios, rows, ci, cj, cs, cp, n_calls
+
+    ! --- keys, units, option keys and rule set names (1-based)
+    call check(pb_ptm_summary_value_count() == PB_PTM_SUMMARY_COUNT, 'pb_ptm_summary_value_count')
+    call check(pb_ptm_summary_key(PB_PTM_TAU_MEAN) == 'tau_mean', 'pb_ptm_summary_key(TAU_MEAN)')
+    call check(pb_ptm_summary_key(PB_PTM_Z_BOTTOM) == 'z_bottom', 'pb_ptm_summary_key(Z_BOTTOM)')
+    call check(pb_ptm_summary_key(PB_PTM_THREADS) == 'threads', 'pb_ptm_summary_key(last)')
+    call check(pb_ptm_summary_unit(PB_PTM_DEPTH) == 'm', 'pb_ptm_summary_unit(PB_PTM_DEPTH)')
+    call check(pb_ptm_summary_unit(PB_PTM_TAU_MEAN) == '1', 'pb_ptm_summary_unit(TAU_MEAN)')
+    call check(pb_ptm_summary_key(0) == '', 'pb_ptm_summary_key(0)')
+    call check(pb_ptm_summary_unit(0) == '', 'pb_ptm_summary_unit(0)')
+    call check(pb_ptm_summary_key(PB_PTM_SUMMARY_COUNT + 1) == '', &
+               'pb_ptm_summary_key past the end')
+    call check(pb_ptm_summary_key(-huge(i) - 1) == '', 'pb_ptm_summary_key(most negative)')
+    call check(pb_ptm_option_count() >= 14, 'pb_ptm_option_count() = ' // &
+               istr(int(pb_ptm_option_count(), c_int64_t)))
+    found_axis = .false.
+    found_polylines = .false.
+    do i = 1, pb_ptm_option_count()
+      key = pb_ptm_option_key(i)
+      call check(len(key) > 0, 'pb_ptm_option_key(' // istr(int(i, c_int64_t)) // ') is empty')
+      if (key == 'axis') found_axis = .true.
+      if (key == 'polylines') found_polylines = .true.
+    end do
+    call check(found_axis .and. found_polylines, 'PTM option keys lack "axis" or "polylines"')
+    call check(pb_ptm_option_key(0) == '', 'pb_ptm_option_key(0)')
+    call check(pb_ptm_option_key(pb_ptm_option_count() + 1) == '', 'pb_ptm_option_key past the end')
+    call check(pb_ptm_variant_count() == 4, 'pb_ptm_variant_count() = ' // &
+               istr(int(pb_ptm_variant_count(), c_int64_t)))
+    do i = 1, min(4_c_int32_t, pb_ptm_variant_count())
+      call check(pb_ptm_variant_name(i) == variants(i), 'pb_ptm_variant_name(' // &
+                 istr(int(i, c_int64_t)) // ') = "' // pb_ptm_variant_name(i) // '"')
+    end do
+    call check(pb_ptm_variant_name(0) == '', 'pb_ptm_variant_name(0)')
+    call check(pb_ptm_variant_name(pb_ptm_variant_count() + 1) == '', &
+               'pb_ptm_variant_name past the end')
+
+    ! --- options: defaults, rule sets, set and read back
+    call pb_ptm_options_create(goodptmopts, ierr)
+    call require_ok('pb_ptm_options_create')
+    call check(c_associated(goodptmopts%ptr), 'pb_ptm_options_create left the handle unset')
+    call check(pb_ptm_options_variant(goodptmopts) == 'S0', 'default rule set "' // &
+               pb_ptm_options_variant(goodptmopts) // '"')
+    call check(pb_ptm_options_variant(unsetptmopts) == '', 'rule set of unset options')
+    value = -1
+    call pb_ptm_options_get(goodptmopts, 'axis', value, ierr)
+    call check(ierr == PB_OK .and. value == PB_AXIS_Z, 'default axis ' // str(value))
+    call pb_ptm_options_get(goodptmopts, 'core_fraction', value, ierr)
+    call check(ierr == PB_OK .and. value == 0.1_c_double, 'default core_fraction ' // str(value))
+    call pb_ptm_options_get(goodptmopts, 'polylines  ', value, ierr)  ! trailing blanks ignored
+    call check(ierr == PB_OK .and. value == 0, 'default polylines ' // str(value))
+    call pb_ptm_options_set_variant(goodptmopts, 'S4', ierr)
+    call require_ok('pb_ptm_options_set_variant(S4)')
+    call check(pb_ptm_options_variant(goodptmopts) == 'S4', 'rule set after S4')
+    call pb_ptm_options_get(goodptmopts, 'particle_choice', value, ierr)
+    call check(ierr == PB_OK .and. value == 1, 'S4: particle_choice ' // str(value))
+    call pb_ptm_options_set(goodptmopts, 'vertical_start', 0.0_c_double, ierr)
+    call require_ok('pb_ptm_options_set(vertical_start)')
+    call check(pb_ptm_options_variant(goodptmopts) == 'custom', 'rule set "' // &
+               pb_ptm_options_variant(goodptmopts) // '", expected custom')
+    call pb_ptm_options_set_variant(goodptmopts, 'S0    ', ierr)
+    call require_ok('pb_ptm_options_set_variant(S0)')
+    call check(pb_ptm_options_variant(goodptmopts) == 'S0', 'rule set after S0')
+    call pb_ptm_options_get(goodptmopts, 'vertical_start', value, ierr)
+    call check(ierr == PB_OK .and. value == 1, 'S0: vertical_start ' // str(value))
+    call pb_ptm_options_set(goodptmopts, 'threads', 1.0_c_double, ierr)
+    call require_ok('pb_ptm_options_set(threads)')
+    call pb_ptm_options_set(goodptmopts, 'polylines', 1.0_c_double, ierr)
+    call require_ok('pb_ptm_options_set(polylines)')
+
+    ! --- the 7 x 5 grid on the lattice: one thread, polylines kept, progress recorded
+    call make_lattice_bed(latticebed)
+    progrec = progress_record()
+    tau = -1
+    summary = -1
+    call pb_tortuosity_grid(latticebed, nx, ny, tau, summary, goodptmopts, goodptm, &
+                            record_progress, c_loc(progrec), ierr)
+    call require_ok('pb_tortuosity_grid (7 x 5)')
+    call check(c_associated(goodptm%ptr), 'pb_tortuosity_grid left the result unset')
+    call check(summary(PB_PTM_PATHS) == n .and. summary(PB_PTM_PATHS_OK) == n .and. &
+               summary(PB_PTM_PATHS_FAILED) == 0, 'grid: ' // str(summary(PB_PTM_PATHS_OK)) // &
+               ' ok paths of ' // str(summary(PB_PTM_PATHS)) // ', expected 35 of 35')
+    call check(summary(PB_PTM_THREADS) == 1, 'grid: threads ' // str(summary(PB_PTM_THREADS)))
+    call check(close_rel(summary(PB_PTM_TAU_MEAN), ref_tau_mean, 1e-9_c_double), &
+               'grid: tau_mean ' // str(summary(PB_PTM_TAU_MEAN)) // ', expected ' // &
+               str(ref_tau_mean))
+    call check(all(tau == tau), 'grid: NaN in the map of 35 ok paths')
+    mean = sum(tau, mask=tau == tau) / count(tau == tau)
+    call check(abs(summary(PB_PTM_TAU_MEAN) - mean) <= 1e-12_c_double, 'grid: tau_mean ' // &
+               str(summary(PB_PTM_TAU_MEAN)) // ' /= mean of the map ' // str(mean))
+    call check(summary(PB_PTM_TAU_MIN) == minval(tau) .and. &
+               summary(PB_PTM_TAU_MAX) == maxval(tau), 'grid: tau_min/max /= minval/maxval(tau)')
+    call check(close_rel(summary(PB_PTM_TAU_FACTOR), summary(PB_PTM_TAU_MEAN)**2, &
+                         4 * eps), 'grid: tau_factor /= tau_mean^2')
+    ! orientation: tau(i, j) is start point (i, j), i along x (C index i - 1 + nx (j - 1))
+    call check(close_rel(tau(1, 1), ref_tau_11, 1e-9_c_double) .and. &
+               close_rel(tau(2, 1), ref_tau_21, 1e-9_c_double) .and. &
+               close_rel(tau(1, 2), ref_tau_12, 1e-9_c_double) .and. &
+               close_rel(tau(nx, ny), ref_tau_75, 1e-9_c_double), 'grid: tau(1,1), tau(2,1), ' // &
+               'tau(1,2), tau(7,5) = ' // str(tau(1, 1)) // ' ' // str(tau(2, 1)) // ' ' // &
+               str(tau(1, 2)) // ' ' // str(tau(nx, ny)))
+    z_b = summary(PB_PTM_Z_BOTTOM)
+    z_t = summary(PB_PTM_Z_TOP)
+    call check(z_b < 0 .and. z_b > -1e-4_c_double .and. z_t > 0.02_c_double .and. &
+               abs(summary(PB_PTM_DEPTH) - (z_t - z_b)) <= 4 * eps * z_t, &
+               'grid: z_bottom ' // str(z_b) // ', z_top ' // str(z_t) // ', depth')
+    call check(progrec%calls >= 2 .and. progrec%fractions_ok, 'grid progress: ' // &
+               istr(int(progrec%calls, c_int64_t)) // ' calls, fractions in [0, 1]')
+    n_calls = progrec%calls
+    if (allocated(progrec%last_stage)) call check(progrec%last_stage == 'done', &
+                                                  'grid progress: last stage "' // &
+                                                  progrec%last_stage // '"')
+
+    ! --- the result: size, map and summary again
+    call pb_ptm_result_info(goodptm, rnx, rny, distinct, has_polylines, ierr)
+    call check(ierr == PB_OK .and. rnx == nx .and. rny == ny .and. distinct == n .and. &
+               has_polylines, 'pb_ptm_result_info: ' // istr(int(rnx, c_int64_t)) // ' x ' // &
+               istr(int(rny, c_int64_t)) // ', ' // istr(distinct) // ' distinct paths')
+    call pb_ptm_result_info(goodptm, ny=rny, ierr=ierr)
+    call check(ierr == PB_OK .and. rny == ny, 'pb_ptm_result_info with optional outputs')
+    tau2 = -1
+    call pb_ptm_result_get_map(goodptm, tau2, ierr)
+    call check(ierr == PB_OK .and. same_map(tau2, tau), &
+               'pb_ptm_result_get_map differs from the map')
+    big = -1
+    call pb_ptm_result_get_map(goodptm, big, ierr)
+    call check(ierr == PB_OK .and. same_map(big(1:nx, 1:ny), tau) .and. &
+               all(big(nx + 1:, :) == -1) .and. all(big(:, ny + 1) == -1), &
+               'pb_ptm_result_get_map into a larger array')
+    big = -1
+    call pb_ptm_result_get_map(goodptm, big(1:nx + 1, 2:ny + 1), ierr)  ! a section, a row spare
+    call check(ierr == PB_OK .and. same_map(big(1:nx, 2:ny + 1), tau) .and. &
+               all(big(nx + 1, :) == -1) .and. all(big(:, 1) == -1), &
+               'pb_ptm_result_get_map into a section')
+    summary2 = -1
+    call pb_ptm_result_get_summary(goodptm, summary2, ierr)
+    call check(ierr == PB_OK .and. all(summary2 == summary .or. summary2 /= summary2), &
+               'pb_ptm_result_get_summary differs')
+
+    ! --- records per start point: element i + nx (j - 1) is start point (i, j)
+    status = -1
+    path_id = -7
+    tau_p = -1
+    triangles = -7
+    call pb_ptm_result_get_paths(goodptm, status, path_id, tau_p, length, steps, triangles, &
+                                 start_points, end_points, ierr)
+    call require_ok('pb_ptm_result_get_paths')
+    call check(all(status == PB_PATH_OK), 'get_paths: a path is not PB_PATH_OK')
+    call check(all(reshape(tau_p, [nx, ny]) == tau), 'get_paths: tau(i + nx (j - 1)) /= map(i, j)')
+    call check(all(path_id >= 1 .and. path_id <= distinct), 'get_paths: path_id outside 1..' // &
+               istr(distinct))
+    call check(all(triangles >= 1 .and. triangles <= 360), 'get_paths: sphere index outside 1..360')
+    call check(all(triangles(1, :) < triangles(2, :) .and. triangles(2, :) < triangles(3, :)), &
+               'get_paths: triangle indices not ascending')
+    call check(all(steps >= 1), 'get_paths: a path without steps')
+    call check(all(abs(length - tau_p * summary(PB_PTM_DEPTH)) <= 1e-12_c_double * length), &
+               'get_paths: length /= tau L_0')
+    call check(all(start_points(3, :) == z_b), &
+               'get_paths: a start point is not on the bottom plane')
+    call check(all(abs(end_points(3, :) - z_t) <= 1e-12_c_double * z_t), &
+               'get_paths: an end point is not on the top plane')
+    ! a path starts on the bottom plane below the gravity centre of its first triangle
+    call check(all(start_points(1, :) > 0 .and. start_points(1, :) < 12e-3_c_double .and. &
+                   start_points(2, :) > 0 .and. start_points(2, :) < 12e-3_c_double), &
+               'get_paths: a start point outside the bed')
+    tau_p = -1
+    call pb_ptm_result_get_paths(goodptm, tau=tau_p, ierr=ierr)
+    call check(ierr == PB_OK .and. all(reshape(tau_p, [nx, ny]) == tau), &
+               'get_paths with tau only')
+    call pb_ptm_result_get_paths(goodptm, ierr=ierr)
+    call check(ierr == PB_OK, 'get_paths with no array')
+    strided = -1
+    strided3 = -1
+    call pb_ptm_result_get_paths(goodptm, tau=strided(1:2 * n:2), &
+                                 end_points=strided3(1:3, 1:2 * n:2), ierr=ierr)
+    call check(ierr == PB_OK .and. all(reshape(strided(1:2 * n:2), [nx, ny]) == tau) .and. &
+               all(strided(2:2 * n:2) == -1) .and. all(strided3(1:3, 1:2 * n:2) == end_points) &
+               .and. all(strided3(:, 2:2 * n:2) == -1) .and. all(strided3(4, :) == -1), &
+               'get_paths into strided sections')
+    strided = -1
+    call pb_ptm_result_get_summary(goodptm, strided(1:2 * PB_PTM_SUMMARY_COUNT:2), ierr)
+    call check(ierr == PB_OK .and. all(strided(1:2 * PB_PTM_SUMMARY_COUNT:2) == summary) .and. &
+               all(strided(2:2 * PB_PTM_SUMMARY_COUNT:2) == -1), &
+               'get_summary into a strided section')
+
+    ! --- the polyline of start point (1, 1): query, fill, and the allocating form
+    n_points = -1
+    call pb_ptm_result_get_polyline(goodptm, 1, 1, n_points, ierr=ierr)
+    ! the start, the first gravity centre, one per step (but a last step that crosses the top
+    ! plane) and the end
+    call check(ierr == PB_OK .and. (n_points == steps(1) + 2 .or. n_points == steps(1) + 3), &
+               'polyline (1, 1): ' // istr(n_points) // ' points for ' // istr(steps(1)) // &
+               ' steps')
+    call pb_ptm_result_polyline(goodptm, 1, 1, points, ierr)
+    call check(ierr == PB_OK .and. size(points, 1) == 3 .and. size(points, 2) == n_points, &
+               'pb_ptm_result_polyline (1, 1): shape')
+    if (ierr == PB_OK .and. size(points, 2) >= 2) then
+      call check(points(3, 1) == z_b, 'polyline: first z ' // str(points(3, 1)) // &
+                 ' /= z_bottom ' // str(z_b))
+      call check(abs(points(3, size(points, 2)) - z_t) <= 1e-12_c_double * z_t, &
+                 'polyline: last z ' // &
+                 str(points(3, size(points, 2))) // ' /= z_top ' // str(z_t))
+      call check(all(points(:, 1) == start_points(:, 1)) .and. &
+                 all(points(:, size(points, 2)) == end_points(:, 1)), &
+                 'polyline: ends /= the start and end points of get_paths')
+      seg = 0
+      do k = 2, size(points, 2)
+        seg = seg + norm2(points(:, k) - points(:, k - 1))
+      end do
+      call check(close_rel(seg, length(1), 1e-12_c_double), 'polyline: length ' // str(seg) // &
+                 ' /= L_p ' // str(length(1)))
+      allocate(more(3, n_points + 2))
+      more = -1
+      call pb_ptm_result_get_polyline(goodptm, 1, 1, k, more, ierr)
+      call check(ierr == PB_OK .and. k == n_points .and. all(more(:, 1:k) == points) .and. &
+                 all(more(:, k + 1:) == -1), 'pb_ptm_result_get_polyline into a larger array')
+      deallocate(more)
+    end if
+    ! (i, j) is element i + nx (j - 1) of the records (the 35 paths are distinct here)
+    call pb_ptm_result_polyline(goodptm, nx, ny, points, ierr)
+    call check(ierr == PB_OK .and. size(points, 2) >= 2, 'polyline (7, 5)')
+    if (ierr == PB_OK .and. size(points, 2) >= 2) &
+      call check(all(points(:, 1) == start_points(:, n)), 'polyline (7, 5) is not start point 35')
+    call pb_ptm_result_polyline(goodptm, 2, 1, points, ierr)
+    call check(ierr == PB_OK .and. size(points, 2) >= 2, 'polyline (2, 1)')
+    if (ierr == PB_OK .and. size(points, 2) >= 2) &
+      call check(all(points(:, 1) == start_points(:, 2)), 'polyline (2, 1) is not start point 2')
+    call pb_ptm_result_polyline(goodptm, 1, 2, points, ierr)
+    call check(ierr == PB_OK .and. size(points, 2) >= 2, 'polyline (1, 2)')
+    if (ierr == PB_OK .and. size(points, 2) >= 2) &
+      call check(all(points(:, 1) == start_points(:, nx + 1)), 'polyline (1, 2) is not start ' // &
+                 'point 8')
+    deallocate(points)
+
+    ! --- files
+    path = tmp_path('tau.csv')
+    call pb_ptm_result_write_map_csv(goodptm, path // '  ', ierr)
+    call check(ierr == PB_OK, 'pb_ptm_result_write_map_csv: ' // pb_last_error_message())
+    call check(index(first_line_of(path), '# porebed tortuosity map') == 1, 'map CSV starts "' // &
+               first_line_of(path) // '"')
+    call check(line_count(path) == n + 2, 'map CSV has ' // &
+               istr(int(line_count(path), c_int64_t)) // ' lines, expected 37')
+    ! its rows "i,j,x,y,z,tau,status,path_id" (0-based i, j) against tau(i + 1, j + 1)
+    open(newunit=unit, file=path, status='old', action='read', iostat=ios)
+    call check(ios == 0, 'map CSV cannot be opened')
+    if (ios == 0) then
+      read(unit, '(a)', iostat=ios) line
+      read(unit, '(a)', iostat=ios) line
+      rows = 0
+      do
+        read(unit, *, iostat=ios) ci, cj, x, y, z, t, cs, cp
+        if (ios /= 0) exit
+        rows = rows + 1
+        if (ci < 0 .or. ci >= nx .or. cj < 0 .or. cj >= ny) then
+          call check(.false., 'map CSV: row ' // istr(int(rows, c_int64_t)) // ' out of the grid')
+          cycle
+        end if
+        call check(close_rel(t, tau(ci + 1, cj + 1), 1e-15_c_double) .and. cs == PB_PATH_OK .and. &
+                   cp + 1 == path_id(ci + 1 + nx * cj) .and. z == z_b, 'map CSV: row ' // &
+                   istr(int(rows, c_int64_t)) // ' differs from tau(i + 1, j + 1)')
+      end do
+      close(unit)
+      call check(rows == n, 'map CSV: ' // istr(int(rows, c_int64_t)) // ' rows read')
+    end if
+    call remove_file(path)
+    path = tmp_path('tau.svg')
+    call pb_ptm_result_write_heatmap_svg(goodptm, path, ierr)
+    call check(ierr == PB_OK, 'pb_ptm_result_write_heatmap_svg: ' // pb_last_error_message())
+    call check(index(first_line_of(path), '<?xml') == 1, 'heat map starts "' // &
+               first_line_of(path) // '"')
+    call remove_file(path)
+    path = tmp_path('paths.vtk')
+    call pb_ptm_result_write_paths_vtk(goodptm, path, ierr)
+    call check(ierr == PB_OK, 'pb_ptm_result_write_paths_vtk: ' // pb_last_error_message())
+    call check(index(first_line_of(path), '# vtk DataFile') == 1, 'paths VTK starts "' // &
+               first_line_of(path) // '"')
+    call remove_file(path)
+
+    ! --- two threads: the same map and summary, bit for bit (but the thread count)
+    call pb_ptm_options_create(opts2, ierr)
+    call require_ok('pb_ptm_options_create (2 threads)')
+    call pb_ptm_options_set(opts2, 'threads', 2.0_c_double, ierr)
+    call require_ok('pb_ptm_options_set(threads = 2)')
+    tau2 = -1
+    summary2 = -1
+    call pb_tortuosity_grid(latticebed, nx, ny, tau2, summary2, opts2, ierr=ierr)
+    call require_ok('pb_tortuosity_grid (2 threads)')
+    call check(same_map(tau2, tau), 'threads 1 and 2 give different maps')
+    call check(summary2(PB_PTM_THREADS) == 2, 'threads 2: summary threads ' // &
+               str(summary2(PB_PTM_THREADS)))
+    summary2(PB_PTM_THREADS) = summary(PB_PTM_THREADS)
+    call check(all(summary2 == summary), 'threads 1 and 2 give different summaries')
+
+    ! --- defaults (no options), map only, summary only, larger map array
+    tau2 = -1
+    call pb_tortuosity_grid(latticebed, nx, ny, tau2, ierr=ierr)
+    call check(ierr == PB_OK .and. same_map(tau2, tau), 'default options: another map')
+    summary2 = -1
+    call pb_tortuosity_grid(latticebed, nx, ny, summary=summary2, result=other_result, ierr=ierr)
+    call check(ierr == PB_OK .and. summary2(PB_PTM_TAU_MEAN) == summary(PB_PTM_TAU_MEAN), &
+               'summary only: another tau_mean')
+    call pb_ptm_result_info(other_result, has_polylines=has_polylines, ierr=ierr)
+    call check(ierr == PB_OK .and. .not. has_polylines, 'default options kept polylines')
+    call pb_ptm_result_destroy(other_result)
+    call check(.not. c_associated(other_result%ptr), 'pb_ptm_result_destroy resets the handle')
+    call pb_ptm_result_destroy(other_result)  ! unset now: ignored
+    big = -1
+    call pb_tortuosity_grid(latticebed, nx, ny, big, options=goodptmopts, ierr=ierr)
+    call check(ierr == PB_OK .and. same_map(big(1:nx, 1:ny), tau) .and. &
+               all(big(nx + 1:, :) == -1) .and. all(big(:, ny + 1) == -1), &
+               'pb_tortuosity_grid into a larger array')
+
+    ! --- other rules: S2 (no vertical start segment), paths along x
+    call pb_ptm_options_set_variant(opts2, 'S2', ierr)
+    call require_ok('pb_ptm_options_set_variant(S2)')
+    summary2 = -1
+    call pb_tortuosity_grid(latticebed, nx, ny, summary=summary2, options=opts2, ierr=ierr)
+    call check(ierr == PB_OK .and. close_rel(summary2(PB_PTM_TAU_MEAN), ref_tau_s2, &
+               1e-9_c_double), 'S2: tau_mean ' // str(summary2(PB_PTM_TAU_MEAN)) // &
+               ', expected ' // str(ref_tau_s2))
+    call pb_ptm_options_set(opts2, 'axis', real(PB_AXIS_X, c_double), ierr)
+    call require_ok('pb_ptm_options_set(axis = x)')
+    call pb_tortuosity_grid(latticebed, 5, 5, summary=summary2, options=opts2, ierr=ierr)
+    call check(ierr == PB_OK .and. summary2(PB_PTM_DEPTH) > 0.0115_c_double .and. &
+               summary2(PB_PTM_DEPTH) < 0.0125_c_double, 'axis x: depth ' // &
+               str(summary2(PB_PTM_DEPTH)) // ', expected the 12 mm width')
+    call pb_ptm_options_destroy(opts2)
+    call check(.not. c_associated(opts2%ptr), 'pb_ptm_options_destroy resets the handle')
+
+    ! --- failed paths: a step guard of one diameter fails 12 of the 35 (CLI: 23 ok)
+    call pb_ptm_options_create(opts2, ierr)
+    call require_ok('pb_ptm_options_create (step guard)')
+    call pb_ptm_options_set(opts2, 'step_guard', 1.0_c_double, ierr)
+    call require_ok('pb_ptm_options_set(step_guard = 1)')
+    tau2 = -1
+    summary2 = -1
+    call pb_tortuosity_grid(latticebed, nx, ny, tau2, summary2, opts2, other_result, ierr=ierr)
+    call require_ok('pb_tortuosity_grid (step guard 1)')
+    call check(summary2(PB_PTM_PATHS_OK) == 23 .and. summary2(PB_PTM_PATHS_FAILED) == 12 .and. &
+               summary2(PB_PTM_FAILED_STEP_GUARD) == 12, 'step guard 1: ' // &
+               str(summary2(PB_PTM_PATHS_OK)) // ' ok paths, expected 23')
+    call check(count(tau2 /= tau2) == 12, 'step guard 1: ' // &
+               istr(int(count(tau2 /= tau2), c_int64_t)) // ' NaN in the map, expected 12')
+    mean = sum(tau2, mask=tau2 == tau2) / max(1, count(tau2 == tau2))
+    call check(abs(summary2(PB_PTM_TAU_MEAN) - mean) <= 1e-12_c_double, 'step guard 1: ' // &
+               'tau_mean ' // str(summary2(PB_PTM_TAU_MEAN)) // ' /= mean of the finite map ' // &
+               str(mean))
+    status = -1
+    tau_p = -1
+    call pb_ptm_result_get_paths(other_result, status=status, tau=tau_p, ierr=ierr)
+    call require_ok('pb_ptm_result_get_paths (step guard 1)')
+    call check(all((reshape(status, [nx, ny]) == PB_PATH_STEP_GUARD) .eqv. (tau2 /= tau2)) .and. &
+               all(status == PB_PATH_OK .or. status == PB_PATH_STEP_GUARD), &
+               'step guard 1: statuses do not match the NaN of the map')
+    call check(same_map(reshape(tau_p, [nx, ny]), tau2), 'step guard 1: records /= map')
+    ! info counts every distinct path traced, the summary only the ok ones
+    call pb_ptm_result_info(other_result, traced_paths=distinct, ierr=ierr)
+    call check(ierr == PB_OK .and. distinct == n .and. summary2(PB_PTM_DISTINCT_PATHS) == 23, &
+               'step guard 1: distinct paths ' // istr(distinct) // ' (info), ' // &
+               str(summary2(PB_PTM_DISTINCT_PATHS)) // ' (summary)')
+    call pb_ptm_result_destroy(other_result)
+    call pb_ptm_options_destroy(opts2)
+    call pb_ptm_options_destroy(opts2)  ! unset now: ignored
+
+    ! --- a progress callback that cancels at once: PB_ERR_CANCELLED, nothing written
+    progrec = progress_record(cancel_at=1)
+    tau2 = -1
+    summary2 = -1
+    call pb_tortuosity_grid(latticebed, nx, ny, tau2, summary2, goodptmopts, other_result, &
+                            record_progress, c_loc(progrec), ierr)
+    call check(ierr == PB_ERR_CANCELLED, 'cancelling grid callback: ' // pb_status_name(ierr))
+    call check(progrec%calls == 1, 'cancelling grid callback called ' // &
+               istr(int(progrec%calls, c_int64_t)) // ' times')
+    call check(all(tau2 == -1) .and. all(summary2 == -1), 'a cancelled grid wrote its outputs')
+    call check(.not. c_associated(other_result%ptr), 'a cancelled grid set the result')
+    call check(index(pb_last_error_message(), 'pb_tortuosity_grid: ') == 1, &
+               'cancelled grid: message "' // pb_last_error_message() // '"')
+    ! ... but the last call ("done" at 1) comes when all is computed: its result is ignored
+    progrec = progress_record(cancel_at=n_calls)
+    tau2 = -1
+    call pb_tortuosity_grid(latticebed, nx, ny, tau2, summary2, goodptmopts, other_result, &
+                            record_progress, c_loc(progrec), ierr)
+    call check(ierr == PB_OK .and. progrec%calls == n_calls .and. same_map(tau2, tau) .and. &
+               c_associated(other_result%ptr), 'a cancel at "done": ' // pb_status_name(ierr) // &
+               ' after ' // istr(int(progrec%calls, c_int64_t)) // ' calls')
+    call pb_ptm_result_destroy(other_result)
+    call pb_clear_error()
+  end subroutine test_tortuosity
+
+  ! ---------------------------------------------------------------------------------------
   ! bad-input matrix: beds and the Radius Expansion Method
   ! ---------------------------------------------------------------------------------------
 
@@ -1716,5 +2215,192 @@ contains
     call pb_bed_read_csv('bed' // achar(0) // '.csv', badbed, ierr)
     call expect_refusal('CSV: NUL in the path', PB_ERR_INVALID_ARGUMENT)
   end subroutine test_bad_bed_rem_inputs
+
+  ! ---------------------------------------------------------------------------------------
+  ! bad-input matrix: geometric tortuosity
+  ! ---------------------------------------------------------------------------------------
+
+  subroutine test_bad_ptm_inputs()
+    character(len=*), parameter :: tg = 'pb_tortuosity_grid', os = 'pb_ptm_options_set'
+    character(len=*), parameter :: gp = 'pb_ptm_result_get_polyline'
+    character(len=*), parameter :: nowhere = '/nonexistent/dir/tau.csv'
+    integer(c_int32_t), parameter :: nx = ptm_nx, ny = ptm_ny
+    real(c_double) :: tau(nx, ny), wrong(ny, nx), short(nx, ny - 1), column(nx * ny, 1)
+    real(c_double) :: summary(PB_PTM_SUMMARY_COUNT), value, c4(3, 4), tau_p(nx * ny)
+    real(c_double) :: pts(3, 200), pts2(2, 10)
+    integer(c_int64_t) :: tri(2, nx * ny), n_points, n_full
+    integer(c_int32_t) :: got_nx
+    real(c_double), allocatable :: points(:, :)
+    type(pb_bed) :: few, twins
+    type(pb_ptm_result) :: plain
+    type(pb_ptm_options) :: margin_opts
+
+    if (.not. c_associated(latticebed%ptr) .or. .not. c_associated(goodptm%ptr) .or. &
+        .not. c_associated(goodptmopts%ptr)) then
+      call check(.false., 'tortuosity: no lattice bed, result or options for the bad-input matrix')
+      return
+    end if
+
+    ! --- grids refused before any path is traced (outputs left unchanged)
+    tau = -1
+    summary = -1
+    call pb_tortuosity_grid(latticebed, 0, ny, tau, summary, result=badptm, ierr=ierr)
+    call expect_failure('grid: nx = 0', tg, PB_ERR_OUT_OF_RANGE, 'nx')
+    call check(all(tau == -1) .and. all(summary == -1), 'grid: nx = 0 wrote the outputs')
+    call pb_tortuosity_grid(latticebed, nx, -3, tau, ierr=ierr)
+    call expect_failure('grid: ny = -3', tg, PB_ERR_OUT_OF_RANGE, 'ny')
+    call pb_tortuosity_grid(latticebed, 100001, 1, summary=summary, ierr=ierr)
+    call expect_failure('grid: nx = 100001', tg, PB_ERR_OUT_OF_RANGE, 'nx')
+    call pb_tortuosity_grid(latticebed, 100000, 100000, summary=summary, ierr=ierr)
+    call expect_failure('grid: 10^10 start points', tg, PB_ERR_RESOURCE_LIMIT, 'nx * ny')
+    call pb_tortuosity_grid(unsetbed, nx, ny, tau, summary, result=badptm, ierr=ierr)
+    call expect_failure('grid: unset bed', tg, PB_ERR_NULL_POINTER, 'bed')
+    c4 = reshape([1e-3_c_double, 1e-3_c_double, 1e-3_c_double, 3e-3_c_double, 1e-3_c_double, &
+                  1e-3_c_double, 2e-3_c_double, 3e-3_c_double, 1e-3_c_double, 2e-3_c_double, &
+                  2e-3_c_double, 3e-3_c_double], [3, 4])
+    call pb_bed_create_from_arrays(c4(:, 1:3), [1e-3_c_double, 1e-3_c_double, 1e-3_c_double], &
+                                   1e-2_c_double, 1e-2_c_double, 1e-2_c_double, 0, few, ierr)
+    call require_ok('pb_bed_create_from_arrays (3 spheres)')
+    call pb_tortuosity_grid(few, nx, ny, tau, summary, result=badptm, ierr=ierr)
+    call expect_failure('grid: a bed of 3 spheres', tg, PB_ERR_INVALID_ARGUMENT, 'at least 4')
+    call pb_bed_destroy(few)
+    c4(:, 4) = c4(:, 2)
+    call pb_bed_create_from_arrays(c4, [1e-3_c_double, 1e-3_c_double, 1e-3_c_double, &
+                                   1e-3_c_double], 1e-2_c_double, 1e-2_c_double, 1e-2_c_double, &
+                                   0, twins, ierr)
+    call require_ok('pb_bed_create_from_arrays (duplicate centres)')
+    call pb_tortuosity_grid(twins, nx, ny, tau, summary, result=badptm, ierr=ierr)
+    call expect_failure('grid: duplicate centres', tg, PB_ERR_INVALID_ARGUMENT, 'same centre')
+    call pb_bed_destroy(twins)
+    if (c_associated(periodicbed%ptr)) then
+      call pb_tortuosity_grid(periodicbed, nx, ny, summary=summary, ierr=ierr)
+      call expect_failure('grid: a bed without spheres', tg, PB_ERR_INVALID_ARGUMENT, 'at least 4')
+    end if
+    call pb_tortuosity_grid(latticebed, nx, ny, short, summary, result=badptm, ierr=ierr)
+    call expect_failure('grid: tau array of 7 x 4', tg, PB_ERR_BUFFER_TOO_SMALL, 'map_capacity')
+    call pb_tortuosity_grid(latticebed, nx, ny, tau, summary(1:PB_PTM_SUMMARY_COUNT - 1), &
+                            result=badptm, ierr=ierr)
+    call expect_failure('grid: summary one short', tg, PB_ERR_BUFFER_TOO_SMALL, &
+                        'summary_capacity')
+    call check(all(tau == -1), 'grid: a refused grid wrote the map')
+    call pb_ptm_options_create(margin_opts, ierr)
+    call require_ok('pb_ptm_options_create (margin)')
+    call pb_ptm_options_set(margin_opts, 'margin', 0.01_c_double, ierr)
+    call require_ok('pb_ptm_options_set(margin = 10 mm)')
+    call pb_tortuosity_grid(latticebed, nx, ny, tau, options=margin_opts, result=badptm, ierr=ierr)
+    call expect_failure('grid: margin wider than half the bed', tg, PB_ERR_OUT_OF_RANGE, 'margin')
+    call pb_ptm_options_destroy(margin_opts)
+    ! refused by the binding (a map of the wrong shape), C not called
+    call pb_tortuosity_grid(latticebed, nx, ny, wrong, summary, result=badptm, ierr=ierr)
+    call expect_refusal('grid: tau array of ny x nx (transposed)', PB_ERR_INVALID_ARGUMENT)
+    call pb_tortuosity_grid(latticebed, nx, ny, column, ierr=ierr)
+    call expect_refusal('grid: tau array of (nx * ny) x 1', PB_ERR_INVALID_ARGUMENT)
+    call check(all(summary == -1), 'grid: a refused grid wrote the summary')
+
+    ! --- options
+    call pb_ptm_options_set(goodptmopts, 'no_such_key', 1.0_c_double, ierr)
+    call expect_failure('PTM option: unknown key', os, PB_ERR_INVALID_ARGUMENT, 'key')
+    call pb_ptm_options_set(goodptmopts, 'axis', 3.0_c_double, ierr)
+    call expect_failure('PTM option: axis 3', os, PB_ERR_OUT_OF_RANGE, 'axis')
+    call pb_ptm_options_set(goodptmopts, 'polylines', 0.5_c_double, ierr)
+    call expect_failure('PTM option: polylines 0.5', os, PB_ERR_OUT_OF_RANGE, 'polylines')
+    call pb_ptm_options_set(goodptmopts, 'margin', nan, ierr)
+    call expect_failure('PTM option: NaN margin', os, PB_ERR_INVALID_ARGUMENT, 'margin')
+    call pb_ptm_options_set(goodptmopts, 'margin', -1e-3_c_double, ierr)
+    call expect_failure('PTM option: negative margin', os, PB_ERR_OUT_OF_RANGE, 'margin')
+    call pb_ptm_options_set(unsetptmopts, 'axis', 2.0_c_double, ierr)
+    call expect_failure('PTM option: unset options', os, PB_ERR_NULL_POINTER, 'options')
+    value = -1
+    call pb_ptm_options_get(goodptmopts, 'no_such_key', value, ierr)
+    call expect_failure('PTM option: get an unknown key', 'pb_ptm_options_get', &
+                        PB_ERR_INVALID_ARGUMENT, 'key')
+    call check(value == -1, 'PTM option: failed get changed the value')
+    call pb_ptm_options_set_variant(goodptmopts, 'S9', ierr)
+    call expect_failure('PTM rule set "S9"', 'pb_ptm_options_set_variant', &
+                        PB_ERR_INVALID_ARGUMENT, 'variant')
+    call check(pb_ptm_options_variant(goodptmopts) == 'S0', 'PTM rule set changed by "S9"')
+    call pb_ptm_options_set_variant(unsetptmopts, 'S0', ierr)
+    call expect_failure('PTM rule set of unset options', 'pb_ptm_options_set_variant', &
+                        PB_ERR_NULL_POINTER, 'options')
+    call pb_ptm_options_get(goodptmopts, 'axis', value, ierr)
+    call check(ierr == PB_OK .and. value == PB_AXIS_Z, 'PTM option: failed sets changed the axis')
+    call pb_ptm_options_set(goodptmopts, 'ax' // achar(0) // 'is', 1.0_c_double, ierr)
+    call expect_refusal('PTM option: NUL in the key', PB_ERR_INVALID_ARGUMENT)
+    call pb_ptm_options_set_variant(goodptmopts, 'S' // achar(0) // '0', ierr)
+    call expect_refusal('PTM rule set: NUL in the name', PB_ERR_INVALID_ARGUMENT)
+
+    ! --- results: maps, summaries, records
+    call pb_ptm_result_info(unsetptm, got_nx, ierr=ierr)
+    call expect_failure('unset result: info', 'pb_ptm_result_info', PB_ERR_NULL_POINTER, 'result')
+    call pb_ptm_result_get_map(goodptm, short, ierr)
+    call expect_failure('result: map array of 7 x 4', 'pb_ptm_result_get_map', &
+                        PB_ERR_BUFFER_TOO_SMALL, 'capacity')
+    call pb_ptm_result_get_map(unsetptm, tau, ierr)
+    call expect_failure('unset result: map', 'pb_ptm_result_get_map', PB_ERR_NULL_POINTER, 'result')
+    call pb_ptm_result_get_map(goodptm, wrong, ierr)
+    call expect_refusal('result: map array of ny x nx', PB_ERR_INVALID_ARGUMENT)
+    call pb_ptm_result_get_summary(goodptm, summary(1:PB_PTM_SUMMARY_COUNT - 1), ierr)
+    call expect_failure('result: summary one short', 'pb_ptm_result_get_summary', &
+                        PB_ERR_BUFFER_TOO_SMALL, 'capacity')
+    call pb_ptm_result_get_paths(goodptm, tau=tau_p(1:nx * ny - 1), ierr=ierr)
+    call expect_failure('result: paths tau one short', 'pb_ptm_result_get_paths', &
+                        PB_ERR_BUFFER_TOO_SMALL, 'capacity')
+    call pb_ptm_result_get_paths(unsetptm, tau=tau_p, ierr=ierr)
+    call expect_failure('unset result: paths', 'pb_ptm_result_get_paths', PB_ERR_NULL_POINTER, &
+                        'result')
+    call pb_ptm_result_get_paths(goodptm, triangles=tri, ierr=ierr)
+    call expect_refusal('result: triangles of shape (2, n)', PB_ERR_INVALID_ARGUMENT)
+
+    ! --- polylines
+    n_full = -1
+    call pb_ptm_result_get_polyline(goodptm, 1, 1, n_full, ierr=ierr)
+    call require_ok('pb_ptm_result_get_polyline (query)')
+    n_points = -1
+    call pb_ptm_result_get_polyline(goodptm, 1, 1, n_points, pts(:, 1:n_full - 1), ierr)
+    call expect_failure('polyline: points one short', gp, PB_ERR_BUFFER_TOO_SMALL, 'capacity')
+    call check(n_points == n_full, 'polyline: one short did not report the number of points')
+    call pb_ptm_result_get_polyline(unsetptm, 1, 1, n_points, ierr=ierr)
+    call expect_failure('unset result: polyline', gp, PB_ERR_NULL_POINTER, 'result')
+    call pb_tortuosity_grid(latticebed, nx, ny, result=plain, ierr=ierr)
+    call require_ok('pb_tortuosity_grid (no polylines)')
+    n_points = -1
+    call pb_ptm_result_get_polyline(plain, 1, 1, n_points, ierr=ierr)
+    call expect_failure('polyline without polylines = 1', gp, PB_ERR_UNSUPPORTED, 'polylines')
+    call check(n_points == -1, 'polyline without polylines: n_points changed')
+    call pb_ptm_result_polyline(plain, 2, 3, points, ierr)
+    call expect_failure('allocated polyline without polylines = 1', gp, PB_ERR_UNSUPPORTED, &
+                        'polylines')
+    call check(allocated(points), 'failed pb_ptm_result_polyline left points unallocated')
+    if (allocated(points)) call check(size(points, 1) == 3 .and. size(points, 2) == 0, &
+                                      'failed pb_ptm_result_polyline: points not (3, 0)')
+    call pb_ptm_result_write_paths_vtk(plain, tmp_path('never.vtk'), ierr)
+    call expect_failure('paths VTK without polylines = 1', 'pb_ptm_result_write_paths_vtk', &
+                        PB_ERR_UNSUPPORTED, 'polylines')
+    call pb_ptm_result_destroy(plain)
+    call pb_ptm_result_get_polyline(goodptm, 0, 1, n_points, ierr=ierr)
+    call expect_refusal('polyline: i = 0', PB_ERR_OUT_OF_RANGE)
+    call pb_ptm_result_get_polyline(goodptm, nx + 1, 1, n_points, ierr=ierr)
+    call expect_refusal('polyline: i = nx + 1', PB_ERR_OUT_OF_RANGE)
+    call pb_ptm_result_get_polyline(goodptm, 1, ny + 1, n_points, ierr=ierr)
+    call expect_refusal('polyline: j = ny + 1', PB_ERR_OUT_OF_RANGE)
+    call pb_ptm_result_get_polyline(goodptm, 1, 1, n_points, pts2, ierr)
+    call expect_refusal('polyline: points of shape (2, 10)', PB_ERR_INVALID_ARGUMENT)
+    call pb_ptm_result_polyline(goodptm, 1, 0, points, ierr)
+    call expect_refusal('allocated polyline: j = 0', PB_ERR_OUT_OF_RANGE)
+    if (allocated(points)) deallocate(points)
+
+    ! --- files
+    call pb_ptm_result_write_map_csv(goodptm, nowhere, ierr)
+    call expect_failure('map CSV: unwritable path', 'pb_ptm_result_write_map_csv', PB_ERR_IO, &
+                        nowhere)
+    call pb_ptm_result_write_heatmap_svg(goodptm, '', ierr)
+    call expect_failure('heat map: empty path', 'pb_ptm_result_write_heatmap_svg', &
+                        PB_ERR_INVALID_ARGUMENT, 'path')
+    call pb_ptm_result_write_map_csv(unsetptm, tmp_path('never.csv'), ierr)
+    call expect_failure('map CSV: unset result', 'pb_ptm_result_write_map_csv', &
+                        PB_ERR_NULL_POINTER, 'result')
+    call pb_ptm_result_write_paths_vtk(goodptm, 'tau' // achar(0) // '.vtk', ierr)
+    call expect_refusal('paths VTK: NUL in the path', PB_ERR_INVALID_ARGUMENT)
+  end subroutine test_bad_ptm_inputs
 
 end program test_fortran_binding

@@ -55,6 +55,27 @@ function rem_bed()
     end
 end
 
+# The bed of the Path Tracking Method tests, as in the Python and Fortran tests: a simple cubic
+# packing of 6 × 6 × 10 spheres of radius 1 mm on a 2 mm lattice (m, j, k from 0; k outer, m
+# inner), each centre displaced by 50 µm sines of its running number i = 1, 2, ... so that no four
+# centres are coplanar. On a 7 × 5 grid every path reaches the top: 35 ok, tau_mean ≈ 1.2288.
+const PTM_N = 360
+const PTM_RADIUS = 1e-3      # m
+const PTM_TAU_MEAN = 1.2288
+function jittered_centers()
+    c = Matrix{Float64}(undef, 3, PTM_N)
+    i = 0
+    for k in 0:9, j in 0:5, m in 0:5       # the last loop runs fastest
+        i += 1
+        c[:, i] = [2e-3 * m + 1e-3 + 5e-5 * sin(1.3 * i),
+                   2e-3 * j + 1e-3 + 5e-5 * sin(2.1 * i),
+                   2e-3 * k + 1e-3 + 5e-5 * sin(0.7 * i)]
+    end
+    return c
+end
+jittered_bed() = bed_from_arrays(jittered_centers(), fill(PTM_RADIUS, PTM_N), (12e-3, 12e-3, 20e-3))
+closed_ptm_options() = (o = PtmOptions(); close(o); o)
+
 # The exception that f() throws, or nothing.
 function thrown(f)
     try
@@ -75,7 +96,8 @@ record_log(level, message) = lock(() -> push!(LOGGED, (level, message)), LOG_LOC
 # argument; a distribution made before must still work after each failure; every failure of the
 # C library reaches the log callback at PB_LOG_ERROR and is the thread's last_error().
 function bad_input_cases(good::Distribution, closed::Distribution, good_fit::Fit, closed_fit::Fit,
-                         good_bed::Bed, closed_bed::Bed, files)
+                         good_bed::Bed, closed_bed::Bed, ptm_bed::Bed, ptm_result::TortuosityResult,
+                         closed_result::TortuosityResult, files)
     OOR, INV, NUL = "PB_ERR_OUT_OF_RANGE", "PB_ERR_INVALID_ARGUMENT", "PB_ERR_NULL_POINTER"
     IO_, PARSE = "PB_ERR_IO", "PB_ERR_PARSE"
     d3 = [1e-3, 2e-3, 3e-3]
@@ -255,6 +277,55 @@ function bad_input_cases(good::Distribution, closed::Distribution, good_fit::Fit
         ("rem: empty bed", () -> generate!(Bed(1, 1, 1), PHI), OOR, "no spheres"),
         ("rem: periodic container", () -> generate!(Bed(1, 1, 1; periodic_x = true), PHI), "PB_ERR_UNSUPPORTED", "walled"),
         ("rem_report_key(18)", () -> rem_report_key(18), OOR, "i = 18"),
+        # Geometric tortuosity (the Path Tracking Method): grid, bed, options, result handle.
+        ("ptm: nx = 0", () -> tortuosity(ptm_bed; nx = 0, ny = 5), OOR, "nx = 0"),
+        ("ptm: ny = -3", () -> tortuosity(ptm_bed; nx = 7, ny = -3), OOR, "ny = -3"),
+        ("ptm: nx = 100001", () -> tortuosity(ptm_bed; nx = 100_001, ny = 1), OOR, "nx = 100001"),
+        ("ptm: nx beyond Int32", () -> tortuosity(ptm_bed; nx = 2^40), OOR, "nx"),
+        ("ptm: nx * ny > 10^9", () -> tortuosity(ptm_bed; nx = 100_000, ny = 100_000), "PB_ERR_RESOURCE_LIMIT", "nx * ny"),
+        ("ptm: 3 spheres", () -> tortuosity(bed_from_arrays(jittered_centers()[:, 1:3], fill(PTM_RADIUS, 3), (1, 1, 1)); nx = 2, ny = 2), INV, "at least 4"),
+        ("ptm: 2 spheres", () -> tortuosity(good_bed; nx = 2, ny = 2), INV, "bed has 2 spheres"),
+        ("ptm: duplicate centres", () -> tortuosity(bed_from_arrays(jittered_centers()[:, [1, 2, 3, 4, 5, 3]], fill(PTM_RADIUS, 6), (1, 1, 1)); nx = 2, ny = 2), INV, "spheres 2 and 5 have the same centre"),
+        ("ptm: closed bed", () -> tortuosity(closed_bed; nx = 2, ny = 2), NUL, "bed"),
+        ("ptm: unknown option key", () -> tortuosity(ptm_bed; nx = 2, ny = 2, options = Dict("nope" => 1)), INV, "key = \"nope\""),
+        ("ptm: unknown key lists the known ones", () -> PtmOptions(nope = 1), INV, "close_distance"),
+        ("ptm: variant \"S9\"", () -> tortuosity(ptm_bed; nx = 2, ny = 2, variant = "S9"), INV, "variant = \"S9\""),
+        ("ptm: variant :S9 (set_variant!)", () -> set_variant!(PtmOptions(), :S9), INV, "S0, S2, S4, V3"),
+        ("ptm: variant = 3 (not a name)", () -> tortuosity(ptm_bed; nx = 2, ny = 2, variant = 3), INV, "variant = 3"),
+        ("ptm: variant with a NUL", () -> PtmOptions(variant = "S0\0"), INV, "variant"),
+        ("ptm: axis = :w", () -> tortuosity(ptm_bed; nx = 2, ny = 2, axis = :w), INV, "axis = :w"),
+        ("ptm: axis = 5", () -> tortuosity(ptm_bed; nx = 2, ny = 2, axis = 5), OOR, "axis = 5"),
+        ("ptm: axis = true", () -> tortuosity(ptm_bed; nx = 2, ny = 2, axis = true), INV, "axis = true"),
+        ("ptm: polylines = 1 (not a Bool)", () -> tortuosity(ptm_bed; nx = 2, ny = 2, polylines = 1), INV, "polylines"),
+        ("ptm: threads = -1", () -> tortuosity(ptm_bed; nx = 2, ny = 2, options = (threads = -1,)), OOR, "threads = -1"),
+        ("ptm: step_guard = 0", () -> PtmOptions(step_guard = 0), OOR, "step_guard = 0"),
+        ("ptm: core_fraction = 0.5", () -> PtmOptions(Dict(:core_fraction => 0.5)), OOR, "core_fraction = 0.5"),
+        ("ptm: margin above half the bed", () -> tortuosity(ptm_bed; nx = 2, ny = 2, options = Dict("margin" => 1.0)), OOR, "margin = 1"),
+        ("ptm: option value not a number", () -> PtmOptions(margin = "1"), INV, "margin"),
+        ("ptm: option key with a NUL", () -> PtmOptions(Dict("axis\0" => 1)), INV, "key"),
+        ("ptm: get an unknown key", () -> PtmOptions()["nope"], INV, "key = \"nope\""),
+        ("ptm: closed options", () -> tortuosity(ptm_bed; nx = 2, ny = 2, options = closed_ptm_options()), NUL, "options"),
+        ("ptm: closed options (get)", () -> closed_ptm_options()["axis"], NUL, "options"),
+        ("ptm: closed options (variant)", () -> variant(closed_ptm_options()), NUL, "options"),
+        ("ptm: PtmOptions and variant", () -> tortuosity(ptm_bed; nx = 2, ny = 2, options = PtmOptions(), variant = "S2"), INV, "variant"),
+        ("ptm: PtmOptions and axis", () -> tortuosity(ptm_bed; nx = 2, ny = 2, options = PtmOptions(), axis = :x), INV, "axis = :x"),
+        ("ptm: PtmOptions and polylines", () -> tortuosity(ptm_bed; nx = 2, ny = 2, options = PtmOptions(), polylines = true), INV, "polylines"),
+        ("ptm: cancelled by progress", () -> tortuosity(ptm_bed; nx = 2, ny = 2, progress = (fraction, stage) -> true), "PB_ERR_CANCELLED", "cancelled"),
+        ("ptm: polyline without polylines", () -> polyline(ptm_result, 1, 1), "PB_ERR_UNSUPPORTED", "polylines = 1"),
+        ("ptm: write_paths_vtk without polylines", () -> write_paths_vtk(ptm_result, files.unused), "PB_ERR_UNSUPPORTED", "polylines = 1"),
+        ("ptm: polyline i = 0", () -> polyline(ptm_result, 0, 1), OOR, "i = 0"),
+        ("ptm: polyline j = 6", () -> polyline(ptm_result, 1, 6), OOR, "j = 6"),
+        ("ptm: polyline s = 36", () -> polyline(ptm_result, 36), OOR, "s = 36"),
+        ("ptm: map csv unwritable path", () -> write_map_csv(ptm_result, "/nonexistent-dir/tau.csv"), IO_, "/nonexistent-dir/tau.csv"),
+        ("ptm: heat map unwritable path", () -> write_heatmap_svg(ptm_result, "/nonexistent-dir/tau.svg"), IO_, "/nonexistent-dir/tau.svg"),
+        ("ptm: map csv empty path", () -> write_map_csv(ptm_result, ""), INV, "path is empty"),
+        ("ptm: heat map path with a NUL", () -> write_heatmap_svg(ptm_result, "tau\0.svg"), INV, "path"),
+        ("ptm: closed result (paths)", () -> paths(closed_result), NUL, "result"),
+        ("ptm: closed result (info)", () -> info(closed_result), NUL, "result"),
+        ("ptm: closed result (polyline)", () -> polyline(closed_result, 1, 1), NUL, "result"),
+        ("ptm: closed result (map csv)", () -> write_map_csv(closed_result, files.unused), NUL, "result"),
+        ("ptm_summary_key(0)", () -> ptm_summary_key(0), OOR, "i = 0"),
+        ("ptm_summary_unit(23)", () -> ptm_summary_unit(23), OOR, "i = 23"),
     ]
 end
 
@@ -270,11 +341,17 @@ function run_bad_input_matrix()
     good_bed = two_sphere_bed()
     closed_bed = two_sphere_bed()
     close(closed_bed)
+    ptm_bed = jittered_bed()
+    ptm_result = tortuosity(ptm_bed; nx = 7, ny = 5)
+    ptm_map = copy(ptm_result.tau_map)
+    closed_result = tortuosity(ptm_bed; nx = 2, ny = 2)
+    close(closed_result)
     dir = mktempdir()
     files = (malformed = joinpath(dir, "malformed.csv"), missing = joinpath(dir, "none.csv"),
              unused = joinpath(dir, "unused.csv"))
     write(files.malformed, "x,y,z,r\n0,0,0,1\n0,0,oops,1\n")
-    cases = bad_input_cases(good, closed, good_fit, closed_fit, good_bed, closed_bed, files)
+    cases = bad_input_cases(good, closed, good_fit, closed_fit, good_bed, closed_bed, ptm_bed,
+                            ptm_result, closed_result, files)
     crashes = 0
     set_log_callback(record_log; min_level = PB_LOG_ERROR)
     try
@@ -302,6 +379,9 @@ function run_bad_input_matrix()
                 @test best_model(good_fit) == good_best
                 # And so does the bed, unchanged.
                 @test centers(good_bed) == TWO_CENTERS && radii(good_bed) == TWO_RADII
+                # And the tortuosity result, and the bed it came from (still open and unused).
+                @test isequal(paths(ptm_result).tau, vec(ptm_map))
+                @test isopen(ptm_bed) && ptm_bed.readers == 0 && !isfile(files.unused)
             end
         end
     finally
@@ -1098,6 +1178,291 @@ end
     @test err.report.porosity > 0.25
     @test centers(bed) == before_c && radii(bed) == before_r
     @test nspheres(bed) == 267                       # still a valid bed
+end
+
+@testset "geometric tortuosity: summary keys, options and rule sets" begin
+    @test ptm_summary_count() == PB_PTM_SUMMARY_COUNT == length(PTM_SUMMARY_KEYS) == 22
+    for i in 1:ptm_summary_count()
+        @test ptm_summary_key(i) == String(PTM_SUMMARY_KEYS[i])
+        @test !isempty(ptm_summary_unit(i))
+    end
+    unit(key) = ptm_summary_unit(findfirst(==(key), collect(PTM_SUMMARY_KEYS)))
+    @test unit(:length_mean) == unit(:depth) == unit(:z_bottom) == unit(:z_top) == "m"
+    @test unit(:tau_mean) == unit(:tau_factor) == unit(:paths_ok) == unit(:threads) == "1"
+    @test ptm_summary_key(1) == "tau_mean"
+    @test PtmSummary == NamedTuple{PTM_SUMMARY_KEYS,NTuple{PB_PTM_SUMMARY_COUNT,Float64}}
+    @test (PB_AXIS_X, PB_AXIS_Y, PB_AXIS_Z) === (Int32(0), Int32(1), Int32(2))
+    @test (PB_PATH_OK, PB_PATH_STEP_GUARD) === (Int32(0), Int32(4))
+
+    @test ptm_variants() == ["S0", "S2", "S4", "V3"]
+    @test ptm_variant_count() == 4
+    keys_ = ptm_option_keys()
+    @test keys_ isa Vector{String}
+    @test length(keys_) == ptm_option_count() >= 14
+    @test issorted(keys_) && allunique(keys_)
+    @test all(k -> k in keys_, ("axis", "margin", "vertical_start", "particle_choice", "ideal_location",
+                                "end_rule", "close_distance", "step_guard", "degenerate_tolerance",
+                                "start_candidates", "core_fraction", "polylines", "threads"))
+    defaults = ptm_option_defaults()
+    @test defaults isa Dict{String,Float64} && Set(keys(defaults)) == Set(keys_)
+    @test defaults["axis"] == PB_AXIS_Z && defaults["margin"] == 0 && defaults["vertical_start"] == 1
+    @test defaults["particle_choice"] == 0 && defaults["ideal_location"] == 0 && defaults["end_rule"] == 0
+    @test defaults["close_distance"] == 2 && defaults["step_guard"] == 4 && defaults["degenerate_tolerance"] == 1e-3
+    @test defaults["start_candidates"] == 16 && defaults["core_fraction"] == 0.1
+    @test defaults["polylines"] == 0 && defaults["threads"] == 0
+
+    o = PtmOptions()
+    @test variant(o) == "S0"
+    @test sprint(show, o) == "PoreBed.PtmOptions(S0)"
+    @test set_variant!(o, "S2") === o
+    @test variant(o) == "S2" && o["vertical_start"] == 0
+    set_variant!(o, :V3)
+    @test variant(o) == "V3" && o["vertical_start"] == 1 && o["ideal_location"] == 1
+    set_variant!(o, SubString("xS4", 2))
+    @test variant(o) == "S4" && o["particle_choice"] == 1 && o["ideal_location"] == 0
+    o["vertical_start"] = false                           # a Bool counts as 0/1
+    @test variant(o) == "custom"
+    o[:threads] = 2
+    @test o["threads"] == 2
+    @test o[:margin] == 0                                  # untouched keys keep their defaults
+    # The variant first, then the settings, then the keywords.
+    p = PtmOptions(Dict("margin" => 1e-4, "threads" => 3); variant = "S4", threads = 1)
+    @test variant(p) == "S4" && p["margin"] == 1e-4 && p["threads"] == 1
+    @test variant(PtmOptions((vertical_start = 1,); variant = :S2)) == "S0"
+    close(o)
+    close(o)                                               # idempotent
+    finalize(o)
+    @test !isopen(o)
+    @test sprint(show, o) == "PoreBed.PtmOptions(closed)"
+    err = thrown(() -> o["axis"])
+    @test err isa PoreBedError && err.name == "PB_ERR_NULL_POINTER" && occursin("options", err.message)
+    @test_throws ArgumentError PtmOptions(C_NULL)
+    @test_throws ArgumentError TortuosityResult(C_NULL, :z)
+end
+
+@testset "geometric tortuosity: a jittered simple cubic bed on a 7 × 5 grid" begin
+    bed = jittered_bed()
+    c = centers(bed)
+    r = tortuosity(bed; nx = 7, ny = 5)
+    @test r isa TortuosityResult && isopen(r)
+    @test (r.nx, r.ny, r.axis, r.has_polylines) == (7, 5, :z, false)
+    @test info(r) == (nx = 7, ny = 5, traced_paths = r.traced_paths, has_polylines = false)
+    tau = r.tau_map
+    @test tau isa Matrix{Float64} && size(tau) == (7, 5)
+    s = r.summary
+    @test s isa PtmSummary && keys(s) == PTM_SUMMARY_KEYS
+    @test s.paths == 35 && s.paths_ok == 35 && s.paths_failed == 0
+    @test s.failed_start == s.failed_no_candidate == s.failed_degenerate == s.failed_step_guard == 0
+    @test isapprox(s.tau_mean, PTM_TAU_MEAN; atol = 1e-4)
+    @test all(isfinite, tau) && all(>(1), tau)
+    finite = filter(isfinite, vec(tau))
+    @test abs(s.tau_mean - sum(finite) / length(finite)) <= 1e-12
+    @test s.tau_min == minimum(finite) && s.tau_max == maximum(finite)
+    @test s.tau_min <= s.tau_median <= s.tau_max
+    @test s.tau_factor ≈ s.tau_mean^2 rtol=1e-14
+    @test 0 < s.tau_sd < 0.2
+    @test s.tau_core_mean >= 1
+    @test 1 <= s.distinct_paths <= r.traced_paths <= 35
+    # The bottom and top planes bound the sphere surfaces along z.
+    @test s.z_bottom == minimum(c[3, :] .- PTM_RADIUS)
+    @test s.z_top == maximum(c[3, :] .+ PTM_RADIUS)
+    @test s.depth ≈ s.z_top - s.z_bottom rtol=1e-14
+    @test s.threads >= 1
+    @test s.steps_mean > 0 && s.length_mean > s.depth
+    @test sprint(show, r) == "PoreBed.TortuosityResult(7 × 5 start points, paths along z, 35 ok, tau_mean = $(round(s.tau_mean; sigdigits = 5)))"
+
+    # Per start point records, index s = i + nx (j - 1): the map is their reshape.
+    p = paths(r)
+    @test keys(p) == (:status, :path_id, :tau, :length, :steps, :triangles, :start_points, :end_points)
+    @test p.status isa Vector{Int32} && p.path_id isa Vector{Int} && p.steps isa Vector{Int}
+    @test p.tau isa Vector{Float64} && p.length isa Vector{Float64}
+    @test size(p.triangles) == size(p.start_points) == size(p.end_points) == (3, 35)
+    for j in 1:5, i in 1:7
+        @test tau[i, j] === p.tau[i + 7 * (j - 1)] === p.tau[LinearIndices(tau)[i, j]]
+    end
+    @test isequal(reshape(p.tau, 7, 5), tau)
+    @test all(==(PB_PATH_OK), p.status)
+    @test sort(unique(p.path_id)) == 1:r.traced_paths          # 1-based
+    @test all(1 .<= p.triangles .<= PTM_N)                         # 1-based sphere numbers
+    @test all(col -> issorted(col) && allunique(col), eachcol(p.triangles))
+    @test all(>(0), p.steps)
+    @test sum(p.steps) / 35 ≈ s.steps_mean rtol=1e-12
+    @test sum(p.length) / 35 ≈ s.length_mean rtol=1e-12
+    # Vertical start (rule set S0): L_0 is the bed depth; paths run from the bottom plane to the top.
+    @test p.tau ≈ p.length ./ s.depth rtol=1e-12
+    @test all(==(s.z_bottom), p.start_points[3, :])
+    @test all(==(s.z_top), p.end_points[3, :])
+    # The first triangle lies under its start: the path starts below the triangle's gravity centre.
+    for k in 1:35
+        @test p.start_points[1:2, k] ≈ vec(sum(c[1:2, p.triangles[:, k]]; dims = 2)) ./ 3 rtol=1e-12
+    end
+
+    # The same bits for any number of threads.
+    r1 = tortuosity(bed; nx = 7, ny = 5, options = Dict("threads" => 1))
+    r2 = tortuosity(bed; nx = 7, ny = 5, options = (threads = 2,))
+    @test r1.summary.threads == 1 && r2.summary.threads == 2
+    @test isequal(r1.tau_map, tau) && isequal(r2.tau_map, tau)
+    @test all(r1.summary[k] === r2.summary[k] for k in PTM_SUMMARY_KEYS if k != :threads)
+    @test all(isequal(paths(r1)[k], paths(r2)[k]) for k in keys(p))
+
+    # The files: CSV rows i,j,x,y,z,tau,... with 0-based i, j; the grid is cell-centred on the
+    # lateral extent of the sphere surfaces, i along x and j along y.
+    mktempdir() do dir
+        csv = joinpath(dir, "tau.csv")
+        @test write_map_csv(r, csv) == csv
+        lines = readlines(csv)
+        @test startswith(lines[1], "#") && lines[2] == "i,j,x,y,z,tau,status,path_id"
+        rows = [split(line, ',') for line in lines[3:end]]
+        @test length(rows) == 35
+        x_min, x_max = extrema(c[1, :]); y_min, y_max = extrema(c[2, :])
+        dx = (x_max - x_min + 2PTM_RADIUS) / 7
+        dy = (y_max - y_min + 2PTM_RADIUS) / 5
+        for row in rows
+            i, j = parse(Int, row[1]) + 1, parse(Int, row[2]) + 1
+            x, y, z, t = (parse(Float64, row[k]) for k in 3:6)
+            @test t === tau[i, j]
+            @test x ≈ x_min - PTM_RADIUS + (i - 0.5) * dx rtol=1e-12
+            @test y ≈ y_min - PTM_RADIUS + (j - 0.5) * dy rtol=1e-12
+            @test z == s.z_bottom
+            @test parse(Int, row[7]) == PB_PATH_OK
+            @test parse(Int, row[8]) + 1 == p.path_id[i + 7 * (j - 1)]
+        end
+        svg = joinpath(dir, "tau.svg")
+        @test write_heatmap_svg(r, svg) == svg
+        text = read(svg, String)
+        @test startswith(text, "<?xml") && occursin("<svg", text) && occursin("</svg>", text)
+        @test occursin("<rect ", text) && occursin("7 x 5", text)
+    end
+
+    # close frees the handle; the copied fields stay.
+    close(r)
+    close(r)                            # idempotent
+    finalize(r)                         # and the finalizer does nothing after close
+    @test !isopen(r)
+    @test isequal(r.tau_map, tau) && r.summary == s
+    @test endswith(sprint(show, r), ", closed)")
+    err = thrown(() -> paths(r))
+    @test err isa PoreBedError && err.name == "PB_ERR_NULL_POINTER" && occursin("result", err.message)
+    for _ in 1:50
+        tortuosity(bed; nx = 3, ny = 3)  # left to the garbage collector
+    end
+    GC.gc()
+    @test nspheres(bed) == PTM_N
+end
+
+@testset "geometric tortuosity: polylines" begin
+    bed = jittered_bed()
+    plain = tortuosity(bed; nx = 7, ny = 5)
+    r = tortuosity(bed; nx = 7, ny = 5, polylines = true)
+    @test r.has_polylines && info(r).has_polylines
+    @test isequal(r.tau_map, plain.tau_map)             # keeping the points changes nothing
+    s = r.summary
+    p = paths(r)
+    for j in 1:5, i in 1:7
+        k = i + 7 * (j - 1)
+        line = polyline(r, i, j)
+        @test line isa Matrix{Float64} && size(line, 1) == 3 && size(line, 2) >= 2
+        @test line[3, 1] == s.z_bottom && line[3, end] == s.z_top    # bottom plane to top plane
+        @test line[:, 1] == p.start_points[:, k] && line[:, end] == p.end_points[:, k]
+        @test sum(sqrt.(sum(abs2, diff(line; dims = 2); dims = 1))) ≈ p.length[k] rtol=1e-12
+        @test polyline(r, k) == line
+    end
+    # Missing polylines: PB_ERR_UNSUPPORTED, with the C library's message.
+    err = thrown(() -> polyline(plain, 1, 1))
+    @test err isa PoreBedError && err.status === PB_ERR_UNSUPPORTED && err.name == "PB_ERR_UNSUPPORTED"
+    @test occursin("polylines", err.message) && PoreBed.last_error() == err.message
+    err = thrown(() -> write_paths_vtk(plain, "unused.vtk"))
+    @test err isa PoreBedError && err.status === PB_ERR_UNSUPPORTED
+    @test !isfile("unused.vtk")
+    mktempdir() do dir
+        vtk = joinpath(dir, "paths.vtk")
+        @test write_paths_vtk(r, vtk) == vtk
+        lines = readlines(vtk)
+        @test startswith(lines[1], "# vtk DataFile Version")
+        @test "DATASET POLYDATA" in lines
+        @test any(startswith("LINES $(Int(s.distinct_paths)) "), lines)
+        @test any(startswith("SCALARS tau"), lines) && any(startswith("SCALARS starts"), lines)
+    end
+end
+
+@testset "geometric tortuosity: rule sets, options and axes" begin
+    bed = jittered_bed()
+    c = centers(bed)
+    s0 = tortuosity(bed; nx = 7, ny = 5)
+    for v in ptm_variants()
+        rv = tortuosity(bed; nx = 7, ny = 5, variant = v)
+        @test rv.summary.paths == 35 && rv.summary.paths_ok > 0
+    end
+    # Equal radii: surface distances order the spheres as centre distances do, so S4 is S0.
+    @test isequal(tortuosity(bed; nx = 7, ny = 5, variant = :S4).tau_map, s0.tau_map)
+    # S2 by name, by its one rule option and through a PtmOptions: the same run.
+    s2 = tortuosity(bed; nx = 7, ny = 5, variant = "S2")
+    @test !isequal(s2.tau_map, s0.tau_map)
+    @test isequal(tortuosity(bed; nx = 7, ny = 5, options = Dict("vertical_start" => 0)).tau_map, s2.tau_map)
+    opts = PtmOptions(variant = "S2")
+    @test isequal(tortuosity(bed; nx = 7, ny = 5, options = opts).tau_map, s2.tau_map)
+    @test variant(opts) == "S2" && isopen(opts)          # copied for the run, not changed
+    opts["polylines"] = 1
+    @test tortuosity(bed; nx = 2, ny = 2, options = opts).has_polylines
+    # The options' entries win over the keywords.
+    @test tortuosity(bed; nx = 2, ny = 2, polylines = true, options = Dict(:polylines => false)).has_polylines == false
+    # A margin keeps the start points away from the lateral faces.
+    m = tortuosity(bed; nx = 7, ny = 5, options = (margin = 1e-3,))
+    @test m.summary.paths == 35
+    @test !isequal(m.tau_map, s0.tau_map)
+    # Paths along x and y: the planes bound the surfaces along that axis.
+    for (axis, k) in ((:x, 1), ("y", 2), (PB_AXIS_Y, 2), (PB_AXIS_Z, 3))
+        ra = tortuosity(bed; nx = 4, ny = 3, axis = axis)
+        @test ra.axis == (:x, :y, :z)[k]
+        @test ra.summary.paths == 12 && ra.summary.paths_ok > 0
+        @test ra.summary.z_bottom == minimum(c[k, :] .- PTM_RADIUS)
+        @test ra.summary.z_top == maximum(c[k, :] .+ PTM_RADIUS)
+        pa = paths(ra)
+        @test all(==(ra.summary.z_bottom), pa.start_points[k, pa.status .== PB_PATH_OK])
+    end
+    @test tortuosity(bed; nx = 4, ny = 3, options = PtmOptions(axis = PB_AXIS_X)).axis == :x
+end
+
+@testset "geometric tortuosity: progress, cancel and the bed during a run" begin
+    bed = jittered_bed()
+    seen = Tuple{Float64,String}[]
+    r = tortuosity(bed; nx = 7, ny = 5, progress = (fraction, stage) -> (push!(seen, (fraction, stage)); false))
+    @test r.summary.paths_ok == 35
+    @test length(seen) >= 2
+    @test all(0 .<= first.(seen) .<= 1) && issorted(first.(seen))
+    @test all(st -> st[2] in ("start points", "paths", "done"), seen)
+    @test seen[1] == (0.0, "start points") && last(seen) == (1.0, "done")
+    @test isequal(tortuosity(bed; nx = 7, ny = 5, progress = (f, st) -> nothing).tau_map, r.tau_map)
+
+    # Cancelled at the second call: PB_ERR_CANCELLED, no result.
+    calls = Ref(0)
+    err = thrown(() -> tortuosity(bed; nx = 7, ny = 5, progress = (f, st) -> (calls[] += 1; calls[] >= 2)))
+    @test err isa PoreBedError && err.status === PB_ERR_CANCELLED && err.name == "PB_ERR_CANCELLED"
+    @test occursin("cancelled", err.message) && PoreBed.last_error() == err.message
+    @test err.report === nothing
+    @test calls[] == 2
+    # At "done" the run is over: the verdict is ignored, but an exception is still rethrown.
+    late = tortuosity(bed; nx = 7, ny = 5, progress = (f, st) -> st == "done")
+    @test isequal(late.tau_map, r.tau_map)
+    err = thrown(() -> tortuosity(bed; nx = 7, ny = 5, progress = (f, st) -> st == "done" ? error("late") : false))
+    @test err isa ErrorException && err.msg == "late"
+    # An exception in the progress function cancels the run and is rethrown as it is.
+    err = thrown(() -> tortuosity(bed; nx = 7, ny = 5, progress = (f, st) -> error("boom")))
+    @test err isa ErrorException && err.msg == "boom"
+    err = thrown(() -> tortuosity(bed; nx = 7, ny = 5, progress = (f, st) -> 1))
+    @test err isa ArgumentError && occursin("PoreBed.tortuosity", err.msg) && occursin("progress", err.msg)
+    # The bed may be read but not closed or generated from the progress function.
+    sizes = Int[]
+    r3 = tortuosity(bed; nx = 7, ny = 5, progress = (f, st) -> (push!(sizes, nspheres(bed)); false))
+    @test !isempty(sizes) && all(==(PTM_N), sizes) && isequal(r3.tau_map, r.tau_map)
+    err = thrown(() -> tortuosity(bed; nx = 7, ny = 5, progress = (f, st) -> close(bed)))
+    @test err isa PoreBedError && err.name == "PB_ERR_INVALID_HANDLE" && occursin("tortuosity", err.message)
+    @test isopen(bed)
+    err = thrown(() -> tortuosity(bed; nx = 7, ny = 5, progress = (f, st) -> generate!(bed, 0.45)))
+    @test err isa PoreBedError && err.name == "PB_ERR_INVALID_HANDLE" && occursin("tortuosity", err.message)
+    @test bed.readers == 0 && centers(bed) == jittered_centers()
+    close(bed)                          # allowed again once the runs are over
+    @test !isopen(bed)
 end
 
 @testset "bad-input matrix" begin

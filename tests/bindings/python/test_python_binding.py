@@ -1524,10 +1524,12 @@ class TortuosityTest(unittest.TestCase):
         self.assertEqual(caught.exception.status, porebed.PB_ERR_CANCELLED)
         self.assertIn("cancel", caught.exception.message)
         self.assertEqual(len(seen), 1)
-        # so does a truthy non-bool, and a late cancel on "done"
+        # so does a truthy non-bool; on "done" all is computed and the return value is ignored
         with self.assertRaises(porebed.Error) as caught:
-            self.bed.tortuosity(PTM_NX, PTM_NY, progress=lambda f, s: 1 if s == "done" else None)
+            self.bed.tortuosity(PTM_NX, PTM_NY, progress=lambda f, s: 1 if s == "paths" else None)
         self.assertEqual(caught.exception.status_name, "PB_ERR_CANCELLED")
+        late = self.bed.tortuosity(PTM_NX, PTM_NY, progress=lambda f, s: 1 if s == "done" else None)
+        self.assertEqual(late.tau_mean, self.result.tau_mean)
 
         # an exception propagates (and cancels)
         class Stop(Exception):
