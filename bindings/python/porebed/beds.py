@@ -412,8 +412,8 @@ class Bed(OwnedHandle):
             with self._use:
                 if self._generating:
                     raise Error(capi.PB_ERR_INVALID_HANDLE,
-                                "%s: bed is being generated already (generate() was called "
-                                "again from its own progress callable)" % f)
+                                "%s: bed is in use by a running generate() or tortuosity run "
+                                "(generate() was called from its progress callable)" % f)
                 self._generating = True
                 try:
                     with self._borrow() as handle:
