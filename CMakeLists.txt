@@ -43,6 +43,12 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
+if(PB_WITH_MPI)
+  # Debian: libopenmpi-dev, openmpi-bin. Only the C API of MPI is used: skip the MPI-2 C++
+  # bindings (libmpi_cxx).
+  set(MPI_CXX_SKIP_MPICXX ON CACHE BOOL "Do not use the MPI-2 C++ bindings")
+  find_package(MPI REQUIRED COMPONENTS CXX)
+endif()
 
 set(PB_OUTPUT_INCLUDE_DIR "${PROJECT_BINARY_DIR}/include")
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")
@@ -52,6 +58,12 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/lib")
 add_subdirectory(lib)
 add_subdirectory(capi)
 add_subdirectory(cli)
+if(PB_WITH_MPI)
+  # `mpirun -np P porebed study ...` (cli/study/study_ranks.cpp). MPI goes to the CLI only, never
+  # to libporebed.
+  target_compile_definitions(porebed_cli PRIVATE PB_WITH_MPI)
+  target_link_libraries(porebed_cli PRIVATE MPI::MPI_CXX)
+endif()
 if(PB_WITH_FORTRAN)
   enable_language(Fortran)
   add_subdirectory(bindings/fortran)

@@ -9,7 +9,19 @@ add_executable(porebed_cli
   bed_command.cpp
   progress.cpp
   tortuosity_command.cpp
+  fit_json.cpp
+  study_command.cpp
+  study/study_config.cpp
+  study/study_bed.cpp
+  study/study_results.cpp
+  study/study_runner.cpp
+  study/study_ranks.cpp
+  study/study_report.cpp
+  study/svg_plot.cpp
+  # the core's atomic file writer, compiled in: the CLI writes its study files the same way
+  ${PROJECT_SOURCE_DIR}/lib/util/atomic_file.cpp
 )
+target_include_directories(porebed_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/lib)
 set_target_properties(porebed_cli PROPERTIES OUTPUT_NAME porebed
                       INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 target_link_libraries(porebed_cli PRIVATE porebed CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -15,9 +15,6 @@
 namespace pb::cli {
 namespace {
 
-struct OptionsDeleter {
-  void operator()(pb_rem_options* o) const { pb_rem_options_destroy(o); }
-};
 
 struct GenerateOptions {
   long long n = 10000;
@@ -41,7 +38,7 @@ void generate(const GenerateOptions& o) {
   BedPtr bed(raw_bed);
   pb_rem_options* raw_options = nullptr;
   check(pb_rem_options_create(&raw_options));
-  std::unique_ptr<pb_rem_options, OptionsDeleter> options(raw_options);
+  RemOptionsPtr options(raw_options);
   check(pb_rem_options_set(options.get(), "expansion_factor", o.k));
   check(pb_rem_options_set(options.get(), "seed", static_cast<double>(o.seed)));
   check(pb_rem_options_set(options.get(), "threads", o.threads));

@@ -41,4 +41,24 @@ struct BedDeleter {
 };
 using BedPtr = std::unique_ptr<pb_bed, BedDeleter>;
 
+struct RemOptionsDeleter {
+  void operator()(pb_rem_options* o) const { pb_rem_options_destroy(o); }
+};
+using RemOptionsPtr = std::unique_ptr<pb_rem_options, RemOptionsDeleter>;
+
+struct PtmOptionsDeleter {
+  void operator()(pb_ptm_options* o) const { pb_ptm_options_destroy(o); }
+};
+using PtmOptionsPtr = std::unique_ptr<pb_ptm_options, PtmOptionsDeleter>;
+
+struct FitDeleter {
+  void operator()(pb_fit* f) const { pb_fit_destroy(f); }
+};
+using FitPtr = std::unique_ptr<pb_fit, FitDeleter>;
+
+struct PtmResultDeleter {
+  void operator()(pb_ptm_result* r) const { pb_ptm_result_destroy(r); }
+};
+using PtmResultPtr = std::unique_ptr<pb_ptm_result, PtmResultDeleter>;
+
 }  // namespace pb::cli

@@ -10,6 +10,7 @@
 
 #include "capi_call.h"
 #include "csv_table.h"
+#include "fit_json.h"
 
 namespace pb::cli {
 namespace {
@@ -20,9 +21,6 @@ struct FitOptions {
   bool json = false;
 };
 
-struct FitDeleter {
-  void operator()(pb_fit* f) const { pb_fit_destroy(f); }
-};
 
 // "all", "M4", "4" (repeatable) -> model mask.
 int32_t mask_of(const std::vector<std::string>& families) {
@@ -37,27 +35,6 @@ int32_t mask_of(const std::vector<std::string>& families) {
   return mask;
 }
 
-nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
-
-const char* status_word(int32_t s) {
-  switch (s) {
-    case PB_FIT_OK: return "ok";
-    case PB_FIT_NOT_REQUESTED: return "not requested";
-    case PB_FIT_NOT_APPLICABLE: return "not applicable";
-    case PB_FIT_DEGENERATE: return "degenerate";
-    default: return "failed";
-  }
-}
-
-const char* whiteness_word(int32_t w) {
-  switch (w) {
-    case PB_WHITENESS_WHITE: return "white";
-    case PB_WHITENESS_NOT_WHITE: return "not white";
-    case PB_WHITENESS_EXACT_FIT: return "exact fit";
-    default: return "too few points";
-  }
-}
-
 void run(const FitOptions& o) {
   const CsvTable table = read_csv(o.file);
   const std::vector<double> x = table.column(o.x), y = table.column(o.y);
@@ -65,39 +42,11 @@ void run(const FitOptions& o) {
   pb_fit* raw = nullptr;
   check(pb_fit_models(static_cast<int64_t>(x.size()), x.data(), y.data(), w.empty() ? nullptr : w.data(),
                       mask_of(o.families), &raw));
-  std::unique_ptr<pb_fit, FitDeleter> fit(raw);
+  FitPtr fit(raw);
   int32_t best = 0;
   const bool has_best = pb_fit_best(fit.get(), &best) == PB_OK;
 
-  nlohmann::json models = nlohmann::json::array();
-  for (int32_t m = PB_MODEL_M1; m <= PB_MODEL_M6; ++m) {
-    int32_t status = 0, k = 0, converged = 0, white = 0, exact = 0;
-    check(pb_fit_model_info(fit.get(), m, &status, &k, &converged, &white, &exact));
-    if (status == PB_FIT_NOT_REQUESTED) continue;
-    nlohmann::json row = {{"model", "M" + std::to_string(m)}, {"formula", pb_model_formula(m)},
-                          {"status", status_word(status)}, {"note", pb_fit_model_note(fit.get(), m)}};
-    if (status == PB_FIT_OK || status == PB_FIT_DEGENERATE) {
-      std::vector<double> p(k), se(k), st(PB_FIT_STAT_COUNT);
-      check(pb_fit_params(fit.get(), m, k, p.data()));
-      check(pb_fit_stderrs(fit.get(), m, k, se.data()));
-      nlohmann::json params = nlohmann::json::array(), errors = nlohmann::json::array();
-      for (int j = 0; j < k; ++j) {
-        params.push_back(finite_or_null(p[j]));
-        errors.push_back(finite_or_null(se[j]));
-      }
-      row["params"] = params;
-      row["stderr"] = errors;
-      if (status == PB_FIT_OK) {
-        check(pb_fit_statistics(fit.get(), m, PB_FIT_STAT_COUNT, st.data()));
-        for (int32_t i = 0; i < PB_FIT_STAT_COUNT; ++i) row[pb_fit_statistic_key(i)] = finite_or_null(st[i]);
-      }
-      row["white"] = white == PB_WHITENESS_WHITE;
-      row["whiteness"] = whiteness_word(white);
-      row["converged"] = converged == 1;
-      row["exact_fit"] = exact == 1;
-    }
-    models.push_back(row);
-  }
+  const nlohmann::json models = fit_models_json(fit.get());
   if (o.json) {
     nlohmann::json out = {{"file", o.file}, {"x", o.x}, {"y", o.y}, {"n", x.size()}, {"models", models}};
     out["best"] = has_best ? nlohmann::json("M" + std::to_string(best)) : nlohmann::json();

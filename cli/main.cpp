@@ -9,6 +9,7 @@
 #include "direct_command.h"
 #include "fit_command.h"
 #include "porebed/porebed.h"
+#include "study_command.h"
 #include "tortuosity_command.h"
 
 int main(int argc, char** argv) {
@@ -20,6 +21,7 @@ int main(int argc, char** argv) {
   pb::cli::add_closure_command(app);
   pb::cli::add_bed_command(app);
   pb::cli::add_tortuosity_command(app);
+  pb::cli::add_study_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

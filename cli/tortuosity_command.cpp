@@ -16,12 +16,6 @@
 namespace pb::cli {
 namespace {
 
-struct OptionsDeleter {
-  void operator()(pb_ptm_options* o) const { pb_ptm_options_destroy(o); }
-};
-struct ResultDeleter {
-  void operator()(pb_ptm_result* r) const { pb_ptm_result_destroy(r); }
-};
 
 struct TortuosityOptions {
   std::string file;
@@ -67,7 +61,7 @@ void run(const TortuosityOptions& o) {
     throw std::invalid_argument("--heatmap: '" + o.heatmap + "' must end in .svg (heat maps are written as SVG)");
   pb_ptm_options* raw_options = nullptr;
   check(pb_ptm_options_create(&raw_options));
-  std::unique_ptr<pb_ptm_options, OptionsDeleter> options(raw_options);
+  PtmOptionsPtr options(raw_options);
   check(pb_ptm_options_set_variant(options.get(), o.variant.c_str()));
   check(pb_ptm_options_set(options.get(), "axis", axis_index(o.axis)));
   check(pb_ptm_options_set(options.get(), "margin", parse_length(o.margin, "--margin")));
@@ -89,7 +83,7 @@ void run(const TortuosityOptions& o) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!o.quiet) end_progress();
   check(status);
-  std::unique_ptr<pb_ptm_result, ResultDeleter> result(raw_result);
+  PtmResultPtr result(raw_result);
   if (!o.map.empty()) check(pb_ptm_result_write_map_csv(result.get(), o.map.c_str()));
   if (!o.heatmap.empty()) check(pb_ptm_result_write_heatmap_svg(result.get(), o.heatmap.c_str()));
   if (!o.paths.empty()) check(pb_ptm_result_write_paths_vtk(result.get(), o.paths.c_str()));

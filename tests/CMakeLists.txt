@@ -41,6 +41,7 @@ gtest_discover_tests(porebed_capi_tests DISCOVERY_TIMEOUT 60)
 
 add_subdirectory(symbols)
 add_subdirectory(cli)
+add_subdirectory(study)
 add_subdirectory(bindings/python)
 add_subdirectory(bindings/fortran)
 add_subdirectory(bindings/julia)

@@ -1,0 +1,32 @@
+#include "study_command.h"
+
+#include <cstdlib>
+#include <memory>
+#include <string>
+
+#include "study/study_config.h"
+#include "study/study_runner.h"
+
+namespace pb::cli {
+
+void add_study_command(CLI::App& app) {
+  auto what = std::make_shared<std::string>("quick");
+  auto o = std::make_shared<StudyRunOptions>();
+  o->out = "study";
+  CLI::App* s = app.add_subcommand(
+      "study", "The paper's whole study: REM beds, their properties and tortuosity, fits, sensitivity, closures and "
+               "report.html (resumable; under mpirun the beds are shared by the ranks)");
+  s->add_option("what", *what, "a preset (quick: 25 sigmas, 1 seed, k = 1e-3; paper: the 150 beds) or a JSON file "
+                               "(docs/study.md)")
+      ->capture_default_str();
+  s->add_option("--out", o->out, "output folder (created; a rerun resumes it)")->capture_default_str();
+  s->add_option("--jobs", o->jobs, "beds at a time on this process (0 = one per core)")->capture_default_str();
+  s->add_flag("--quiet", o->quiet, "no progress on stderr");
+  s->add_flag("--json", o->json, "print a JSON summary");
+  s->callback([what, o] {
+    const int status = run_study(load_study(*what), *o);
+    if (status != 0) std::exit(status);
+  });
+}
+
+}  // namespace pb::cli

@@ -1,0 +1,10 @@
+// `porebed study quick|paper|FILE --out DIR [--jobs N]` (DESIGN.md sections 10, 12; docs/study.md).
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace pb::cli {
+
+void add_study_command(CLI::App& app);
+
+}  // namespace pb::cli

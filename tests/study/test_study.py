@@ -1,0 +1,158 @@
+#!/usr/bin/env python3
+"""`porebed study` (issue 6) on a tiny description: all files, resume after a lost or truncated
+bed file, SIGKILL and SIGINT mid-run, a folder holding another study, bad descriptions.
+Usage: test_study.py PorebedBinary SourceDir"""
+import csv
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+import unittest
+
+POREBED = sys.argv.pop(1)
+SOURCE = sys.argv.pop(1)
+TINY = os.path.join(SOURCE, "tests", "study", "tiny.json")
+TIMING = {"rem_seconds", "ptm_seconds"}
+
+
+def run(*args, **kwargs):
+    return subprocess.run([POREBED, "study", *args], capture_output=True, text=True, **kwargs)
+
+
+def results(folder):
+    """results.csv without its timing columns."""
+    with open(os.path.join(folder, "results.csv")) as f:
+        rows = list(csv.DictReader(f))
+    return [{k: v for k, v in row.items() if k not in TIMING} for row in rows]
+
+
+def bed_folders(folder):
+    return sorted(os.listdir(os.path.join(folder, "beds")))
+
+
+class Study(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.mkdtemp(prefix="porebed-study-")
+        cls.reference = os.path.join(cls.tmp, "reference")
+        r = run(TINY, "--out", cls.reference, "--jobs", "2", "--json")
+        assert r.returncode == 0, r.stderr
+        cls.summary = json.loads(r.stdout)
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.tmp)
+
+    def folder(self, name):
+        return os.path.join(self.tmp, name)
+
+    def test_writes_every_file(self):
+        for name in ["study.json", "results.csv", "fits.json", "sensitivity.csv", "closures.csv", "report.html"]:
+            self.assertTrue(os.path.isfile(os.path.join(self.reference, name)), name)
+        rows = results(self.reference)
+        self.assertEqual(len(rows), 5)
+        self.assertEqual([r["id"] for r in rows], bed_folders(self.reference))
+        for bed in bed_folders(self.reference):
+            for name in ["bed.csv", "tau.csv", "tau.svg", "record.json"]:
+                self.assertTrue(os.path.isfile(os.path.join(self.reference, "beds", bed, name)), (bed, name))
+        with open(os.path.join(self.reference, "fits.json")) as f:
+            fits = json.load(f)
+        quantities = fits["sets"]["B"]["quantities"]
+        for q in ["porosity", "porosity_bbox", "Vs", "Vp", "V", "lc", "Sp", "S0_kozeny", "S0_carman", "tau",
+                  "tau_core", "direct_Vs", "direct_S0_carman"]:
+            self.assertIn(q, quantities)
+            self.assertEqual(len(quantities[q]["x"]), 5)
+            self.assertIsNotNone(quantities[q]["best"], q)
+            self.assertEqual(len(quantities[q]["models"]), 6)
+        # The direct values of the tiny beds are the analytic ones: the indirect V_s of a packed
+        # bed equals the direct V_s times the cube of REM's radius scale (ratios are kept).
+        for row in rows:
+            self.assertAlmostEqual(float(row["direct_porosity"]), 0.45, places=12)
+        with open(os.path.join(self.reference, "closures.csv")) as f:
+            laws = {r["law"] for r in csv.DictReader(f)}
+        self.assertEqual(laws, {"kozeny_carman", "kozeny_carman_paper", "ergun"})
+        self.assertEqual(self.summary["beds"], 5)
+
+    def test_resumes_lost_and_truncated_beds_only(self):
+        copy = self.folder("resume")
+        shutil.copytree(self.reference, copy)
+        beds = bed_folders(copy)
+        os.remove(os.path.join(copy, "beds", beds[1], "record.json"))
+        with open(os.path.join(copy, "beds", beds[3], "tau.csv"), "r+") as f:
+            f.truncate(100)
+        r = run(TINY, "--out", copy)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("5 beds, 3 done, 2 to run", r.stderr)
+        self.assertEqual(results(copy), results(self.reference))
+
+    def test_sigkill_then_resume_gives_the_same_results(self):
+        folder = self.folder("killed")
+        p = subprocess.Popen([POREBED, "study", TINY, "--out", folder, "--jobs", "1", "--quiet"])
+        deadline = time.time() + 60
+        # kill once at least one bed is done but not all
+        while time.time() < deadline:
+            done = [b for b in (bed_folders(folder) if os.path.isdir(os.path.join(folder, "beds")) else [])
+                    if os.path.isfile(os.path.join(folder, "beds", b, "record.json"))]
+            if done or p.poll() is not None:
+                break
+            time.sleep(0.02)
+        p.send_signal(signal.SIGKILL)
+        p.wait()
+        r = run(TINY, "--out", folder)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual(results(folder), results(self.reference))
+        leftovers = [name for root, _, names in os.walk(folder) for name in names if ".tmp-" in name]
+        self.assertEqual(leftovers, [])
+
+    def test_sigint_stops_cleanly_and_resumes(self):
+        folder = self.folder("interrupted")
+        p = subprocess.Popen([POREBED, "study", TINY, "--out", folder, "--jobs", "1"], stderr=subprocess.PIPE,
+                             text=True)
+        time.sleep(0.8)
+        p.send_signal(signal.SIGINT)
+        _, err = p.communicate(timeout=60)
+        if p.returncode == 0:
+            self.skipTest("the study finished before the signal")
+        self.assertEqual(p.returncode, 130, err)
+        self.assertIn("run the same command again to resume", err)
+        r = run(TINY, "--out", folder)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual(results(folder), results(self.reference))
+
+    def test_refuses_another_study_and_bad_folders(self):
+        other = self.folder("other")
+        shutil.copytree(self.reference, other)
+        with open(os.path.join(self.tmp, "other.json"), "w") as f:
+            json.dump({"name": "other", "sigmas": ["0.2mm"], "n_particles": 600, "porosity": 0.45}, f)
+        r = run(os.path.join(self.tmp, "other.json"), "--out", other)
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn("holds another study", r.stderr)
+        a_file = os.path.join(self.tmp, "a-file")
+        open(a_file, "w").close()
+        for out in [os.path.join(a_file, "study"), "/proc/porebed-study"]:
+            r = run(TINY, "--out", out)
+            self.assertNotEqual(r.returncode, 0, out)
+            self.assertIn("output folder", r.stderr)
+            self.assertEqual(len(r.stderr.strip().splitlines()), 1, r.stderr)
+
+    def test_bad_descriptions_name_the_key(self):
+        cases = [({"sigmas": ["0.1mm", "2mm"]}, "sigmas"), ({"nonsense": 1}, "nonsense"),
+                 ({"seeds": [1.5]}, "seeds"), ({"ptm_grid": [10]}, "ptm_grid"), ({"porosity": 1.2}, "porosity"),
+                 ({"rem": {"expansion_factor_typo": 1}}, "expansion_factor_typo")]
+        for i, (description, needle) in enumerate(cases):
+            path = os.path.join(self.tmp, "bad%d.json" % i)
+            with open(path, "w") as f:
+                json.dump(dict(description, n_particles=600, porosity=description.get("porosity", 0.45)), f)
+            r = run(path, "--out", self.folder("bad%d" % i), "--quiet")
+            self.assertNotEqual(r.returncode, 0, description)
+            self.assertIn(needle, r.stderr, description)
+        r = run("nonexistent-preset", "--out", self.folder("bad"))
+        self.assertIn("neither a preset", r.stderr)
+
+
+if __name__ == "__main__":
+    unittest.main()
