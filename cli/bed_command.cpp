@@ -36,12 +36,7 @@ void generate(const GenerateOptions& o) {
   pb_bed* raw_bed = nullptr;
   check(pb_bed_create_from_distribution(psd.get(), o.porosity, &raw_bed));
   BedPtr bed(raw_bed);
-  pb_rem_options* raw_options = nullptr;
-  check(pb_rem_options_create(&raw_options));
-  RemOptionsPtr options(raw_options);
-  check(pb_rem_options_set(options.get(), "expansion_factor", o.k));
-  check(pb_rem_options_set(options.get(), "seed", static_cast<double>(o.seed)));
-  check(pb_rem_options_set(options.get(), "threads", o.threads));
+  RemOptionsPtr options = new_rem_options(o.k, o.seed, o.threads);
   apply_settings(o.sets, [&](const std::string& key, double value) {
     check(pb_rem_options_set(options.get(), key.c_str(), value));
   });

@@ -46,6 +46,17 @@ struct RemOptionsDeleter {
 };
 using RemOptionsPtr = std::unique_ptr<pb_rem_options, RemOptionsDeleter>;
 
+// REM options with the expansion factor, seed and thread count every caller sets.
+inline RemOptionsPtr new_rem_options(double expansion_factor, long long seed, int threads) {
+  pb_rem_options* raw = nullptr;
+  check(pb_rem_options_create(&raw));
+  RemOptionsPtr options(raw);
+  check(pb_rem_options_set(options.get(), "expansion_factor", expansion_factor));
+  check(pb_rem_options_set(options.get(), "seed", static_cast<double>(seed)));
+  check(pb_rem_options_set(options.get(), "threads", threads));
+  return options;
+}
+
 struct PtmOptionsDeleter {
   void operator()(pb_ptm_options* o) const { pb_ptm_options_destroy(o); }
 };

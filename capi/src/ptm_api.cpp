@@ -173,7 +173,7 @@ pb_status pb_ptm_result_get_paths(const pb_ptm_result* result, int64_t capacity,
     for (std::size_t s = 0; s < r.starts(); ++s) {
       const std::int32_t p = r.path_of_start[s];
       const pb::ptm::PathResult* path = p >= 0 ? &r.paths[static_cast<std::size_t>(p)] : nullptr;
-      const pb::ptm::Point origin = pb::ptm::start_point(r, s);
+      const pb::ptm::Point origin = r.start_point(s);
       if (status != nullptr) status[s] = static_cast<int32_t>(r.status(s));
       if (path_id != nullptr) path_id[s] = p;
       if (tau != nullptr) tau[s] = r.tau(s);

@@ -43,18 +43,28 @@ std::vector<double> edges_of(const std::vector<double>& centres) {
   return edges;
 }
 
+// The description's options for one bed: the study's own settings, then its `rem` / `ptm` keys.
+RemOptionsPtr rem_options(const StudyConfig& c, double k, long long seed, int threads) {
+  RemOptionsPtr rem = new_rem_options(k, seed, threads);
+  for (const auto& [key, value] : c.rem) check(pb_rem_options_set(rem.get(), key.c_str(), value));
+  return rem;
+}
+
+PtmOptionsPtr ptm_options(const StudyConfig& c, int threads) {
+  pb_ptm_options* raw = nullptr;
+  check(pb_ptm_options_create(&raw));
+  PtmOptionsPtr ptm(raw);
+  check(pb_ptm_options_set_variant(ptm.get(), c.ptm_variant.c_str()));
+  check(pb_ptm_options_set(ptm.get(), "threads", threads));
+  for (const auto& [key, value] : c.ptm) check(pb_ptm_options_set(ptm.get(), key.c_str(), value));
+  return ptm;
+}
+
 }  // namespace
 
 void check_bed_options(const StudyConfig& c) {
-  pb_rem_options* raw_rem = nullptr;
-  check(pb_rem_options_create(&raw_rem));
-  RemOptionsPtr rem(raw_rem);
-  for (const auto& [key, value] : c.rem) check(pb_rem_options_set(rem.get(), key.c_str(), value));
-  pb_ptm_options* raw_ptm = nullptr;
-  check(pb_ptm_options_create(&raw_ptm));
-  PtmOptionsPtr ptm(raw_ptm);
-  check(pb_ptm_options_set_variant(ptm.get(), c.ptm_variant.c_str()));
-  for (const auto& [key, value] : c.ptm) check(pb_ptm_options_set(ptm.get(), key.c_str(), value));
+  rem_options(c, c.expansion_factors.front(), c.seeds.front(), 0);
+  ptm_options(c, 0);
 }
 
 bool bed_is_complete(const std::string& dir) {
@@ -90,13 +100,7 @@ void run_study_bed(const StudyConfig& c, const BedSpec& b, const std::string& di
   pb_bed* raw_bed = nullptr;
   check(pb_bed_create_from_distribution(psd.get(), c.porosity, &raw_bed));
   BedPtr bed(raw_bed);
-  pb_rem_options* raw_rem = nullptr;
-  check(pb_rem_options_create(&raw_rem));
-  RemOptionsPtr rem(raw_rem);
-  check(pb_rem_options_set(rem.get(), "expansion_factor", b.k));
-  check(pb_rem_options_set(rem.get(), "seed", static_cast<double>(b.seed)));
-  check(pb_rem_options_set(rem.get(), "threads", threads));
-  for (const auto& [key, value] : c.rem) check(pb_rem_options_set(rem.get(), key.c_str(), value));
+  const RemOptionsPtr rem = rem_options(c, b.k, b.seed, threads);
 
   // Progress: REM is most of the time; PTM and the properties the rest.
   struct Stage {
@@ -147,12 +151,7 @@ void run_study_bed(const StudyConfig& c, const BedSpec& b, const std::string& di
     if (progress(0.9, "tortuosity")) throw BedCancelled();
 
     start = std::chrono::steady_clock::now();
-    pb_ptm_options* raw_ptm = nullptr;
-    check(pb_ptm_options_create(&raw_ptm));
-    PtmOptionsPtr ptm(raw_ptm);
-    check(pb_ptm_options_set_variant(ptm.get(), c.ptm_variant.c_str()));
-    check(pb_ptm_options_set(ptm.get(), "threads", threads));
-    for (const auto& [key, value] : c.ptm) check(pb_ptm_options_set(ptm.get(), key.c_str(), value));
+    const PtmOptionsPtr ptm = ptm_options(c, threads);
     Stage ptm_stage{&progress, 0.9, 1.0};
     std::vector<double> summary(PB_PTM_SUMMARY_COUNT);
     pb_ptm_result* raw_result = nullptr;

@@ -26,6 +26,7 @@
 
 #include "porebed/porebed.h"
 #include "study/paper_values.h"
+#include "study/study_config.h"
 #include "study/svg_plot.h"
 #include "util/atomic_file.h"
 
@@ -195,78 +196,37 @@ struct StudyInfo {
   double sigma_base_mm = paper::kSigmaBaseMm;
   std::vector<double> sensitivity_mm;
   double mu = kNaN, rho = kNaN, velocity = kNaN;
-  json raw;
+  std::vector<BedSpec> beds;  // the beds the description asks for, in study order
 };
 
-double length_value(const json& v, const std::string& key) {
-  if (v.is_number()) return v.get<double>();
-  if (v.is_string()) {
-    const std::string s = trim(v.get<std::string>());
-    char* end = nullptr;
-    const double x = std::strtod(s.c_str(), &end);
-    if (end != s.c_str()) {
-      const std::string unit = trim(std::string(end));
-      if (unit.empty() || unit == "m") return x;
-      if (unit == "mm") return x * 1e-3;
-      if (unit == "cm") return x * 1e-2;
-      if (unit == "um" || unit == "\u00b5m" || unit == "\u03bcm") return x * 1e-6;
-      if (unit == "nm") return x * 1e-9;
-    }
-  }
-  fail("study.json: " + key + " is not a length (a number in metres or a string such as \"0.1mm\")");
-}
-
+// study.json is the runner's own resolved description: read it with the runner's parser.
 StudyInfo read_study(const std::string& path) {
-  const json j = read_json(path);
-  if (!j.is_object()) fail(path + ": not a JSON object");
+  StudyConfig c;
+  try {
+    c = study_from_json(read_json(path), preset("quick"));
+  } catch (const std::invalid_argument& e) {
+    fail(path + ": " + e.what());
+  }
   StudyInfo s;
-  s.raw = j;
-  for (const char* key : {"d_mean", "porosity", "sigmas", "expansion_factors", "seeds"})
-    if (!j.contains(key)) fail(path + ": no key \"" + key + "\" (docs/study.md)");
-  s.name = j.value("name", std::string("study"));
-  s.d_mean = length_value(j["d_mean"], "d_mean");
-  s.porosity = jnum(j["porosity"], path + ": porosity");
-  if (!j["sigmas"].is_array() || j["sigmas"].empty()) fail(path + ": sigmas must be a non-empty list");
-  for (const auto& v : j["sigmas"]) s.sigmas_mm.push_back(length_value(v, "sigmas") * 1e3);
-  s.ks = jnums(j["expansion_factors"], path + ": expansion_factors");
-  if (!j["seeds"].is_array()) fail(path + ": seeds must be a list");
-  for (const auto& v : j["seeds"]) {
-    if (!v.is_number_integer()) fail(path + ": seeds must be whole numbers");
-    s.seeds.push_back(v.get<long long>());
-  }
-  if (j.contains("n_particles") && j["n_particles"].is_number()) s.n_particles = j["n_particles"].get<long long>();
-  if (j.contains("n_fractions") && j["n_fractions"].is_number()) s.n_fractions = j["n_fractions"].get<int>();
-  if (j.contains("ptm_grid") && j["ptm_grid"].is_array() && j["ptm_grid"].size() == 2) {
-    s.ptm_nx = j["ptm_grid"][0].get<int>();
-    s.ptm_ny = j["ptm_grid"][1].get<int>();
-  }
-  s.ptm_variant = j.value("ptm_variant", std::string());
-  if (j.contains("samples") && j["samples"].is_number()) s.samples = j["samples"].get<long long>();
-  if (j.contains("sigma_base")) s.sigma_base_mm = length_value(j["sigma_base"], "sigma_base") * 1e3;
-  if (j.contains("sensitivity_sigmas") && j["sensitivity_sigmas"].is_array())
-    for (const auto& v : j["sensitivity_sigmas"])
-      s.sensitivity_mm.push_back(length_value(v, "sensitivity_sigmas") * 1e3);
-  if (j.contains("closure") && j["closure"].is_object()) {
-    s.mu = jnum_at(j["closure"], "mu");
-    s.rho = jnum_at(j["closure"], "rho");
-    s.velocity = jnum_at(j["closure"], "velocity");
-  }
+  s.name = c.name;
+  s.d_mean = c.d_mean;
+  s.porosity = c.porosity;
+  s.n_particles = c.n_particles;
+  s.n_fractions = c.n_fractions;
+  for (double sigma : c.sigmas) s.sigmas_mm.push_back(sigma * 1e3);
+  s.ks = c.expansion_factors;
+  s.seeds = c.seeds;
+  s.ptm_nx = c.ptm_nx;
+  s.ptm_ny = c.ptm_ny;
+  s.ptm_variant = c.ptm_variant;
+  s.samples = c.samples;
+  s.sigma_base_mm = c.sigma_base * 1e3;
+  for (double sigma : c.sensitivity_sigmas) s.sensitivity_mm.push_back(sigma * 1e3);
+  s.mu = c.mu;
+  s.rho = c.rho;
+  s.velocity = c.velocity;
+  s.beds = study_beds(c);
   return s;
-}
-
-// Set names as the runner gives them (docs/study.md).
-std::string set_name(double k) {
-  if (k == 1e-4) return "A";
-  if (k == 1e-3) return "B";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "k%g", k);
-  return buf;
-}
-
-std::string bed_id(const std::string& set, double sigma_mm, long long seed) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "_s%.4fmm_seed%lld", sigma_mm, seed);
-  return set + buf;
 }
 
 struct Bed {
@@ -1914,19 +1874,17 @@ std::vector<Bed> read_beds(const std::string& dir, const StudyInfo& st, std::vec
   if (ec) fail(beds_dir + ": " + ec.message());
   std::vector<Bed> beds;
   std::set<std::string> expected;
-  for (double k : st.ks)
-    for (double s : st.sigmas_mm)
-      for (long long seed : st.seeds) {
-        const std::string id = bed_id(set_name(k), s, seed);
-        expected.insert(id);
-        const auto it = found.find(id);
-        if (it == found.end()) {
-          not_done.push_back(id);
-        } else {
-          beds.push_back(it->second);
-          found.erase(it);
-        }
-      }
+  for (const BedSpec& spec : st.beds) {
+    const std::string& id = spec.id;
+    expected.insert(id);
+    const auto it = found.find(id);
+    if (it == found.end()) {
+      not_done.push_back(id);
+    } else {
+      beds.push_back(it->second);
+      found.erase(it);
+    }
+  }
   for (auto& [id, b] : found) beds.push_back(b);  // beds of another description: shown, not counted as expected
   for (const std::string& id : without_record)
     if (!expected.count(id) && std::find(not_done.begin(), not_done.end(), id) == not_done.end())

@@ -192,7 +192,7 @@ int run_study(const StudyConfig& c, const StudyRunOptions& o) {
     });
 
   // The progress line: beds done / total, what each worker is at, and the time left.
-  while (finished.load() + 0 < pending.size() && !stop_requested()) {
+  while (finished.load() < pending.size() && !stop_requested()) {
     bool all_idle = false;
     {
       const std::lock_guard<std::mutex> guard(lock);

@@ -54,7 +54,7 @@ PtmBed::PtmBed(const Bed& bed, int axis_) : axis(axis_), tree(permuted_centres(c
   reject_duplicates(bed);
 }
 
-Point PtmBed::to_bed(const Point& p) const {
+Point bed_frame_point(const Point& p, int axis) {
   Point out{};
   for (int k = 0; k < 3; ++k) out[static_cast<std::size_t>(kFrame[axis][k])] = p[static_cast<std::size_t>(k)];
   return out;

@@ -8,6 +8,11 @@
 
 namespace pb::ptm {
 
+// A point of the PTM frame of `axis` (0, 1, 2) in bed coordinates. The PTM frame is a cyclic
+// permutation of the bed's axes, so it stays right-handed: paths along x see (y, z, x), along y
+// (z, x, y), along z (x, y, z).
+Point bed_frame_point(const Point& p, int axis);
+
 struct PtmBed {
   // Throws pb::Error (InvalidArgument) unless the bed has >= 4 spheres, all finite with r > 0,
   // and no two centres coincide (a duplicated sphere makes every triangle through it degenerate,
@@ -23,8 +28,8 @@ struct PtmBed {
   double r_mean;              // mean radius
   double depth() const { return z_top - z_bottom; }
 
-  // PTM frame <-> bed frame.
-  Point to_bed(const Point& p) const;
+  // PTM frame -> bed frame.
+  Point to_bed(const Point& p) const { return bed_frame_point(p, axis); }
 
  private:
   void reject_duplicates(const Bed& bed) const;

@@ -61,16 +61,6 @@ const char* axis_names(int axis) {
 
 }  // namespace
 
-Point start_point(const GridResult& r, std::size_t s) {
-  const double u = r.u0 + (static_cast<double>(s % static_cast<std::size_t>(r.nx)) + 0.5) * r.du;
-  const double v = r.v0 + (static_cast<double>(s / static_cast<std::size_t>(r.nx)) + 0.5) * r.dv;
-  Point bed_point{};
-  const char* names = axis_names(r.axis);
-  const double values[3] = {u, v, r.summary.z_bottom};
-  for (int k = 0; k < 3; ++k) bed_point[static_cast<std::size_t>(names[k] - 'x')] = values[k];
-  return bed_point;
-}
-
 void write_tau_map_csv(const GridResult& r, const std::string& path) {
   write_file_atomically(path, [&](std::FILE* file) {
     put(file, "# porebed tortuosity map: " + std::to_string(r.nx) + " x " + std::to_string(r.ny) +
@@ -78,7 +68,7 @@ void write_tau_map_csv(const GridResult& r, const std::string& path) {
                   "\ni,j,x,y,z,tau,status,path_id\n");
     std::string line;
     for (std::size_t s = 0; s < r.starts(); ++s) {
-      const Point p = start_point(r, s);
+      const Point p = r.start_point(s);
       line = std::to_string(s % static_cast<std::size_t>(r.nx)) + "," + std::to_string(s / static_cast<std::size_t>(r.nx));
       for (double c : p) line += "," + number(c);
       line += "," + number(r.tau(s)) + "," + std::to_string(static_cast<int>(r.status(s))) + "," +

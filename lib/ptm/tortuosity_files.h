@@ -18,7 +18,4 @@ void write_tau_heatmap_svg(const GridResult& result, const std::string& path);
 // the grid kept polylines.
 void write_paths_vtk(const GridResult& result, const std::string& path);
 
-// Bed coordinates of start point s (on the bottom plane).
-Point start_point(const GridResult& result, std::size_t s);
-
 }  // namespace pb::ptm

@@ -101,6 +101,18 @@ double GridResult::tau(std::size_t s) const {
   return p < 0 ? kNaN : paths[static_cast<std::size_t>(p)].tau;
 }
 
+void GridResult::lateral(std::size_t s, double& u, double& v) const {
+  const std::size_t columns = static_cast<std::size_t>(nx);
+  u = u0 + (static_cast<double>(s % columns) + 0.5) * du;
+  v = v0 + (static_cast<double>(s / columns) + 0.5) * dv;
+}
+
+Point GridResult::start_point(std::size_t s) const {
+  double u = 0, v = 0;
+  lateral(s, u, v);
+  return bed_frame_point({u, v, summary.z_bottom}, axis);
+}
+
 PathStatus GridResult::status(std::size_t s) const {
   const std::int32_t p = path_of_start[s];
   return p < 0 ? PathStatus::StartFailure : paths[static_cast<std::size_t>(p)].status;
@@ -142,8 +154,8 @@ GridResult tortuosity_grid(const Bed& bed, int nx, int ny, const PtmOptions& opt
   for (std::int64_t begin = 0; begin < n; begin += kStartChunk) {
     const std::int64_t end = std::min(n, begin + kStartChunk);
     parallel_for(begin, end, threads, 256, [&](std::int64_t s) {
-      const double u = r.u0 + (static_cast<double>(s % nx) + 0.5) * r.du;
-      const double v = r.v0 + (static_cast<double>(s / nx) + 0.5) * r.dv;
+      double u = 0, v = 0;
+      r.lateral(static_cast<std::size_t>(s), u, v);
       started[static_cast<std::size_t>(s)] = tracker.start_triangle(u, v, first[static_cast<std::size_t>(s)]) ? 1 : 0;
     });
     report(progress, 0.1 * static_cast<double>(end) / static_cast<double>(n), "start points");

@@ -42,6 +42,9 @@ struct GridResult {
 
   std::size_t starts() const { return path_of_start.size(); }
   double tau(std::size_t s) const;          // NaN unless ok
+  // Lateral coordinates (PTM frame) of start point s, and the point itself in bed coordinates.
+  void lateral(std::size_t s, double& u, double& v) const;
+  Point start_point(std::size_t s) const;
   PathStatus status(std::size_t s) const;
 };
 

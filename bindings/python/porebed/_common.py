@@ -1,6 +1,7 @@
 """Shared pieces of the porebed package: the Error exception, argument conversion, and the base
 class of the objects that own a C handle. Everything public is re-exported by porebed."""
 
+import collections.abc
 import contextlib
 import operator
 import threading
@@ -84,6 +85,25 @@ def real(function, name, value):
     except (TypeError, ValueError):
         raise TypeError("%s: %s must be a real number, not %s"
                         % (function, name, type(value).__name__)) from None
+
+
+def require_options_mapping(function, options):
+    """Refuses anything but a dict-like `options` (None is the caller's business)."""
+    if not isinstance(options, collections.abc.Mapping):
+        raise TypeError("%s: options must be a dict of option key -> value, or None, not %s"
+                        % (function, type(options).__name__))
+
+
+def apply_options(function, setter, handle, options):
+    """Sets every key -> value of the dict `options` on a C options handle through `setter`
+    (pb_rem_options_set, pb_ptm_options_set; named `function` in messages)."""
+    for key, value in options.items():
+        if not isinstance(key, str):
+            raise TypeError("%s: an option key must be a str, not %s" % (function, type(key).__name__))
+        if "\0" in key:
+            raise Error(capi.PB_ERR_INVALID_ARGUMENT,
+                        "%s: key = %r contains a NUL character" % (function, key))
+        check(setter(handle, key, real(function, key, value)))
 
 
 def array(function, name, values):

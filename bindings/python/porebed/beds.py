@@ -10,14 +10,14 @@ Units SI (metres). Everything here is re-exported by the porebed package. Exampl
     bed.write_csv("bed.csv")
 """
 
-import collections.abc
 import os
 import threading
 
 import numpy as _np
 
 from . import capi
-from ._common import INT64, Error, OwnedHandle, array, check, integer, real
+from ._common import (INT64, Error, OwnedHandle, apply_options, array, check, integer, real,
+                      require_options_mapping)
 from .distribution import Distribution
 
 # ---------------------------------------------------------------------------------------------
@@ -77,21 +77,11 @@ def _options_handle(options):
     the defaults). The caller destroys it."""
     if options is None:
         return None
-    if not isinstance(options, collections.abc.Mapping):
-        raise TypeError("pb_rem_options_set: options must be a dict of option key -> value, or "
-                        "None, not %s" % type(options).__name__)
+    require_options_mapping("pb_rem_options_set", options)
     status, handle = capi.pb_rem_options_create()
     check(status)
     try:
-        f = "pb_rem_options_set"
-        for key, value in options.items():
-            if not isinstance(key, str):
-                raise TypeError("%s: an option key must be a str, not %s"
-                                % (f, type(key).__name__))
-            if "\0" in key:
-                raise Error(capi.PB_ERR_INVALID_ARGUMENT,
-                            "%s: key = %r contains a NUL character" % (f, key))
-            check(capi.pb_rem_options_set(handle, key, real(f, key, value)))
+        apply_options("pb_rem_options_set", capi.pb_rem_options_set, handle, options)
     except BaseException:
         capi.pb_rem_options_destroy(handle)
         raise

@@ -21,13 +21,13 @@ name up on the package); ``from porebed.tortuosity import TortuosityResult`` and
 ``sys.modules["porebed.tortuosity"]`` reach this module.
 """
 
-import collections.abc
 import operator
 
 import numpy as _np
 
 from . import capi
-from ._common import INT32, INT64, Error, OwnedHandle, check, integer, real
+from ._common import (INT32, INT64, Error, OwnedHandle, apply_options, check, integer,
+                      require_options_mapping)
 from .beds import Bed, _path
 
 # ---------------------------------------------------------------------------------------------
@@ -134,9 +134,8 @@ def _options_handle(variant, axis, polylines, options):
     """A new pb_ptm_options handle: the defaults, then the rule set `variant` (None: S0, the
     default), `axis`, `polylines`, and last the dict `options` (whose keys thus override the
     three). The caller destroys it."""
-    if options is not None and not isinstance(options, collections.abc.Mapping):
-        raise TypeError("pb_ptm_options_set: options must be a dict of option key -> value, or "
-                        "None, not %s" % type(options).__name__)
+    if options is not None:
+        require_options_mapping("pb_ptm_options_set", options)
     axis_value = _axis("pb_tortuosity_grid", axis)
     if variant is not None:
         variant = _text("pb_ptm_options_set_variant", "variant", variant)
@@ -145,15 +144,9 @@ def _options_handle(variant, axis, polylines, options):
     try:
         if variant is not None:
             check(capi.pb_ptm_options_set_variant(handle, variant))
-        f = "pb_ptm_options_set"
         check(capi.pb_ptm_options_set(handle, "axis", axis_value))
         check(capi.pb_ptm_options_set(handle, "polylines", 1.0 if polylines else 0.0))
-        for key, value in (options or {}).items():
-            if not isinstance(key, str):
-                raise TypeError("%s: an option key must be a str, not %s"
-                                % (f, type(key).__name__))
-            _text(f, "key", key)
-            check(capi.pb_ptm_options_set(handle, key, real(f, key, value)))
+        apply_options("pb_ptm_options_set", capi.pb_ptm_options_set, handle, options or {})
     except BaseException:
         capi.pb_ptm_options_destroy(handle)
         raise
