@@ -3,7 +3,9 @@ configure_file(porebed_version.h.in "${PB_OUTPUT_INCLUDE_DIR}/porebed/porebed_ve
 
 add_library(porebed SHARED
   src/errors.cpp
+  src/handle_registry.cpp
   src/version.cpp
+  src/resource_api.cpp
   src/psd_api.cpp
   src/direct_api.cpp
   src/fit_api.cpp
@@ -35,14 +37,19 @@ endif()
 if(PB_SANITIZE)
   string(APPEND _pb_features " asan+ubsan")
 endif()
+if(PB_TSAN)
+  string(APPEND _pb_features " tsan")
+endif()
 target_compile_definitions(porebed PRIVATE
   PB_BUILD_TYPE="${CMAKE_BUILD_TYPE}" PB_BUILD_FEATURES="${_pb_features}")
 set_target_properties(porebed PROPERTIES
   VERSION ${PROJECT_VERSION}
   SOVERSION ${PB_ABI_VERSION}
   LINK_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/porebed.map")
+# Under PB_TSAN clang links the ThreadSanitizer runtime into executables only, so the library's
+# __tsan_* references stay undefined until load time: no --no-undefined there.
 target_link_options(porebed PRIVATE
-  "-Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/porebed.map" "-Wl,--no-undefined")
+  "-Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/porebed.map" $<$<NOT:$<BOOL:${PB_TSAN}>>:-Wl,--no-undefined>)
 
 # A C99 compile of the public header alone, so it never needs a C++ compiler or extra includes.
 add_library(porebed_header_check OBJECT header_check.c)

@@ -1,6 +1,7 @@
 # The C++ core (namespace pb). Never installed: the C API in capi/ is the only public interface.
 add_library(porebed_core STATIC
   util/check.cpp
+  util/memory_limit.cpp
   psd/size_distribution.cpp
   psd/count_rounding.cpp
   psd/gaussian.cpp
@@ -51,3 +52,9 @@ target_link_libraries(porebed_core PUBLIC Eigen3::Eigen Nanoflann::nanoflann Cer
                                           OpenMP::OpenMP_CXX)
 # Only pore/regular_triangulation.cpp includes CGAL; its headers are heavy, keep them private.
 target_link_libraries(porebed_core PRIVATE CGAL::CGAL)
+# CGAL's interval filters in round-to-nearest mode (one nextafter per operation instead of the
+# FPU switched to round-upward): the same exact predicates and triangulation, ~4 % more
+# triangulation time (< 1 % of pb_permeability), and correct where the rounding mode is not
+# honoured: valgrind ignores it, which gave invalid triangulations under memcheck
+# (tests/valgrind). Safe per file: no other file includes CGAL.
+set_source_files_properties(pore/regular_triangulation.cpp PROPERTIES COMPILE_DEFINITIONS CGAL_ALWAYS_ROUND_TO_NEAREST)

@@ -451,6 +451,7 @@ module porebed
   public :: pb_status_name, pb_status_string, pb_last_error_message, pb_clear_error
   public :: pb_version, pb_version_string, pb_abi_version, pb_build_info
   public :: pb_set_log_callback, pb_clear_log_callback
+  public :: pb_set_memory_limit, pb_memory_limit
   public :: pb_psd_create_gaussian, pb_psd_create_lognormal, pb_psd_create_bins
   public :: pb_psd_create_cumulative, pb_psd_destroy
   public :: pb_psd_info, pb_psd_moments, pb_psd_get_diameters, pb_psd_get_counts
@@ -580,6 +581,19 @@ module porebed
       import :: c_ptr
       type(c_ptr) :: str
     end function c_pb_build_info
+
+    ! pb_status pb_set_memory_limit(int64_t bytes)
+    function c_pb_set_memory_limit(bytes) bind(C, name="pb_set_memory_limit") result(status)
+      import :: c_int64_t, c_int32_t
+      integer(c_int64_t), value :: bytes
+      integer(c_int32_t) :: status
+    end function c_pb_set_memory_limit
+
+    ! int64_t pb_memory_limit(void)
+    function c_pb_memory_limit() bind(C, name="pb_memory_limit") result(bytes)
+      import :: c_int64_t
+      integer(c_int64_t) :: bytes
+    end function c_pb_memory_limit
 
     ! pb_status pb_set_log_callback(pb_log_fn callback, void* user, int32_t min_level)
     function c_pb_set_log_callback(callback, user, min_level) &
@@ -1766,6 +1780,23 @@ contains
     ierr = c_pb_set_log_callback(c_null_funptr, c_null_ptr, PB_LOG_WARNING)
   end subroutine pb_clear_log_callback
 
+  !> Set the process-wide memory limit that requests are checked against before they
+  !> allocate (beds, REM runs, tortuosity grids, pore networks, fits).
+  !> @param bytes  0 restores the default (environment variable PB_MEMORY_LIMIT, else 3/4 of
+  !>               the physical memory); otherwise 1048576 (1 MiB) .. 2**50
+  !> @param ierr   `PB_OK`, or `PB_ERR_OUT_OF_RANGE` (the limit is then unchanged)
+  subroutine pb_set_memory_limit(bytes, ierr)
+    integer(c_int64_t), intent(in) :: bytes
+    integer(c_int32_t), intent(out) :: ierr
+    ierr = c_pb_set_memory_limit(bytes)
+  end subroutine pb_set_memory_limit
+
+  !> The memory limit in force, in bytes.
+  function pb_memory_limit() result(bytes)
+    integer(c_int64_t) :: bytes
+    bytes = c_pb_memory_limit()
+  end function pb_memory_limit
+
   ! =======================================================================================
   ! Particle size distributions
   ! =======================================================================================
@@ -2215,10 +2246,11 @@ contains
   !> @param fit    the fit
   !> @param model  1..6, or `PB_MODEL_BEST`
   !> @param note   receives the note ("" if there is none, and "" on failure)
-  !> @param ierr   `PB_OK`; `PB_ERR_NULL_POINTER` ("fit"); `PB_ERR_OUT_OF_RANGE` ("model");
-  !>               `PB_ERR_NOT_CONVERGED` (`PB_MODEL_BEST` without a best model). The C
-  !>               function returns only NULL on failure; these codes are the ones its checks
-  !>               raise, and `pb_last_error_message()` holds its message.
+  !> @param ierr   `PB_OK`; `PB_ERR_NULL_POINTER` ("fit"); `PB_ERR_INVALID_HANDLE` (a destroyed
+  !>               fit); `PB_ERR_OUT_OF_RANGE` ("model"); `PB_ERR_NOT_CONVERGED`
+  !>               (`PB_MODEL_BEST` without a best model). The C function returns only NULL on
+  !>               failure; these codes are the ones its checks raise (a dead handle is told
+  !>               by its message), and `pb_last_error_message()` holds that message.
   subroutine pb_fit_model_note(fit, model, note, ierr)
     type(pb_fit), intent(in) :: fit
     integer(c_int32_t), intent(in) :: model
@@ -2232,6 +2264,8 @@ contains
       ierr = PB_OK
     else if (.not. c_associated(fit%ptr)) then
       ierr = PB_ERR_NULL_POINTER
+    else if (index(pb_last_error_message(), ' is not a live ') > 0) then
+      ierr = PB_ERR_INVALID_HANDLE
     else if (model == PB_MODEL_BEST) then
       ierr = PB_ERR_NOT_CONVERGED
     else
@@ -3532,12 +3566,14 @@ contains
   subroutine pb_ptm_result_get_paths(result, status, path_id, tau, length, steps, triangles, &
                                      start_points, end_points, ierr)
     type(pb_ptm_result), intent(in) :: result
-    integer(c_int32_t), intent(inout), optional :: status(:)
-    integer(c_int64_t), intent(inout), optional :: path_id(:)
-    real(c_double), intent(inout), optional :: tau(:), length(:)
-    integer(c_int64_t), intent(inout), optional :: steps(:)
-    integer(c_int64_t), intent(inout), optional :: triangles(:, :)
-    real(c_double), intent(inout), optional :: start_points(:, :), end_points(:, :)
+    ! contiguous: a strided section is copied in and out by the caller. Without it gfortran
+    ! packs here and tests an absent array's (undefined) stride, which memcheck reports.
+    integer(c_int32_t), intent(inout), optional, contiguous :: status(:)
+    integer(c_int64_t), intent(inout), optional, contiguous :: path_id(:)
+    real(c_double), intent(inout), optional, contiguous :: tau(:), length(:)
+    integer(c_int64_t), intent(inout), optional, contiguous :: steps(:)
+    integer(c_int64_t), intent(inout), optional, contiguous :: triangles(:, :)
+    real(c_double), intent(inout), optional, contiguous :: start_points(:, :), end_points(:, :)
     integer(c_int32_t), intent(out) :: ierr
     integer(c_int64_t) :: capacity, n, distinct
     integer(c_int32_t) :: nx, ny, has
@@ -4004,9 +4040,10 @@ contains
   !>                      calling C, message "")
   subroutine pb_pore_result_get_pores(result, centres, fluid_volume, pressure, boundary, ierr)
     type(pb_pore_result), intent(in) :: result
-    real(c_double), intent(inout), optional :: centres(:, :)
-    real(c_double), intent(inout), optional :: fluid_volume(:), pressure(:)
-    integer(c_int32_t), intent(inout), optional :: boundary(:)
+    ! contiguous: as in pb_ptm_result_get_paths (gfortran's pack test of an absent array).
+    real(c_double), intent(inout), optional, contiguous :: centres(:, :)
+    real(c_double), intent(inout), optional, contiguous :: fluid_volume(:), pressure(:)
+    integer(c_int32_t), intent(inout), optional, contiguous :: boundary(:)
     integer(c_int32_t), intent(out) :: ierr
     integer(c_int64_t) :: capacity
 
@@ -4048,9 +4085,10 @@ contains
   subroutine pb_pore_result_get_throats(result, pores, fluid_area, hydraulic_radius, &
                                         conductance, flux, ierr)
     type(pb_pore_result), intent(in) :: result
-    integer(c_int64_t), intent(inout), optional :: pores(:, :)
-    real(c_double), intent(inout), optional :: fluid_area(:), hydraulic_radius(:)
-    real(c_double), intent(inout), optional :: conductance(:), flux(:)
+    ! contiguous: as in pb_ptm_result_get_paths (gfortran's pack test of an absent array).
+    integer(c_int64_t), intent(inout), optional, contiguous :: pores(:, :)
+    real(c_double), intent(inout), optional, contiguous :: fluid_area(:), hydraulic_radius(:)
+    real(c_double), intent(inout), optional, contiguous :: conductance(:), flux(:)
     integer(c_int32_t), intent(out) :: ierr
     integer(c_int64_t) :: capacity, n_pores, m
     integer(c_int32_t) :: axis, nx, ny

@@ -325,6 +325,9 @@
 %rename("%s") pb_version_string;
 %rename("%s") pb_abi_version;
 %rename("%s") pb_build_info;
+/* resources */
+%rename("%s") pb_set_memory_limit;
+%rename("%s") pb_memory_limit;
 /* distributions, direct properties */
 %rename("%s") pb_psd_create_gaussian;
 %rename("%s") pb_psd_create_lognormal;
@@ -1188,6 +1191,10 @@ pb_status pb_py_pore_result_write_vtk(const pb_pore_result* result, PyObject* pa
 "pb_version_string() -> str, e.g. '0.1.0', of the running library.";
 %feature("docstring") pb_abi_version
 "pb_abi_version() -> int: ABI number of the running library (libporebed.so.<abi>).";
+%feature("docstring") pb_set_memory_limit
+"pb_set_memory_limit(bytes) -> status: the process-wide memory limit (0 = the default).";
+%feature("docstring") pb_memory_limit
+"pb_memory_limit() -> int: the memory limit in force, in bytes.";
 %feature("docstring") pb_build_info
 "pb_build_info() -> str: version, compiler, build type and features of the library.";
 %feature("docstring") pb_psd_create_gaussian

@@ -17,11 +17,11 @@ inline std::vector<double> input_array(const double* data, int64_t n, const char
   return std::vector<double>(data, data + n);
 }
 
-// Copies `values` into a caller array of `capacity` elements (PB_ERR_BUFFER_TOO_SMALL when it is
-// shorter; the pointer may be NULL only when there is nothing to copy).
-inline void copy_to_caller(const std::vector<double>& values, int64_t capacity, double* out) {
+// Copies `values` into the caller array `name` of `capacity` elements (PB_ERR_BUFFER_TOO_SMALL
+// when it is shorter; the pointer may be NULL only when there is nothing to copy).
+inline void copy_to_caller(const std::vector<double>& values, int64_t capacity, double* out, const char* name) {
   require_capacity("capacity", capacity, static_cast<long long>(values.size()));
-  if (!values.empty()) require_pointer(out, "the output array");
+  if (!values.empty()) require_pointer(out, name);
   std::copy(values.begin(), values.end(), out);
 }
 

@@ -6,8 +6,10 @@
 #include "bed/bed_csv.h"
 #include "bed/bed_vtk.h"
 #include "guard.h"
+#include "handle_registry.h"
 #include "handles.h"
 #include "props/indirect_properties.h"
+#include "util/memory_limit.h"
 
 namespace {
 #include "generated_lists.inc"
@@ -16,6 +18,8 @@ using pb::capi::guarded;
 using pb::capi::require_pointer;
 
 constexpr int64_t kMaxSpheres = 100000000;  // 10^8 spheres: ~10 GB in a DEM run; refused above
+// x, y, z, r of the bed plus the caller-array copy made while validating.
+constexpr double kBedBytesPerSphere = 64;
 
 pb::Container container(double lx, double ly, double lz, int32_t flags) {
   if ((flags & ~(PB_BED_PERIODIC_X | PB_BED_PERIODIC_Y)) != 0)
@@ -35,7 +39,7 @@ pb::Container container(double lx, double ly, double lz, int32_t flags) {
 }
 
 const pb::Bed& bed_of(const pb_bed* bed) {
-  require_pointer(bed, "bed");
+  pb::capi::require_handle(bed, "bed");
   return bed->bed;
 }
 
@@ -49,7 +53,7 @@ pb_status pb_bed_create(double lx, double ly, double lz, int32_t flags, pb_bed**
     require_pointer(out, "out");
     pb::Bed bed;
     bed.box = container(lx, ly, lz, flags);  // validated before anything is allocated
-    *out = new pb_bed_s{std::move(bed)};
+    *out = pb::capi::adopt(std::unique_ptr<pb_bed_s>(new pb_bed_s{std::move(bed)}));
   });
 }
 
@@ -58,6 +62,7 @@ pb_status pb_bed_create_from_arrays(int64_t n, const double* centers, const doub
   return guarded(__func__, [&] {
     require_pointer(out, "out");
     pb::require_integer_range("n", n, 0, kMaxSpheres);
+    pb::require_memory(static_cast<double>(n) * kBedBytesPerSphere, "a bed of n = " + std::to_string(n) + " spheres");
     pb::Bed bed;
     bed.box = container(lx, ly, lz, flags);
     const std::vector<double> c = pb::capi::input_array(centers, 3 * n, "centers");
@@ -71,18 +76,19 @@ pb_status pb_bed_create_from_arrays(int64_t n, const double* centers, const doub
       bed.z[i] = c[3 * i + 2];
     }
     pb::validate_bed(bed, false);
-    *out = new pb_bed_s{std::move(bed)};
+    *out = pb::capi::adopt(std::unique_ptr<pb_bed_s>(new pb_bed_s{std::move(bed)}));
   });
 }
 
 pb_status pb_bed_create_from_distribution(const pb_psd* psd, double porosity, pb_bed** out) {
   return guarded(__func__, [&] {
-    require_pointer(psd, "psd");
+    pb::capi::require_handle(psd, "psd");
     require_pointer(out, "out");
     const pb::SizeDistribution& d = psd->distribution;
     pb::require_open_interval("porosity", porosity, 0.0, 1.0);
     double total = 0;
     for (double c : d.counts()) total += std::round(c);
+    pb::require_memory(total * kBedBytesPerSphere, "a bed of " + pb::format_number(total) + " spheres");
     if (total > static_cast<double>(kMaxSpheres))
       throw pb::Error(pb::ErrorKind::ResourceLimit,
                       "the distribution has " + pb::format_number(total) +
@@ -93,6 +99,9 @@ pb_status pb_bed_create_from_distribution(const pb_psd* psd, double porosity, pb
     double vs = 0;
     for (std::size_t i = 0; i < d.bin_count(); ++i) {
       const double count = std::round(d.counts()[i]), r = d.diameters()[i] / 2;
+      if (count >= 1 && !(r > 0))
+        throw pb::Error(pb::ErrorKind::NumericalFailure, "the diameter " + pb::format_number(d.diameters()[i]) +
+                                                             " m of bin " + std::to_string(i) + " halves to a radius of 0");
       vs += count * 4.0 / 3.0 * M_PI * r * r * r;
       for (double k = 0; k < count; ++k) bed.r.push_back(r);
     }
@@ -100,14 +109,18 @@ pb_status pb_bed_create_from_distribution(const pb_psd* psd, double porosity, pb
     bed.box.lx = lc;
     bed.box.ly = lc;
     bed.box.lz = 2 * lc;
+    if (!(std::isfinite(bed.box.lz) && lc > 0))  // r^3 overflowed or underflowed a double
+      throw pb::Error(pb::ErrorKind::NumericalFailure,
+                      "the box of Eq. 8 has l_c = " + pb::format_number(lc) + " m: the spheres' volume " +
+                          pb::format_number(vs) + " m^3 is beyond the range of a double");
     bed.x.assign(bed.r.size(), 0);
     bed.y.assign(bed.r.size(), 0);
     bed.z.assign(bed.r.size(), 0);
-    *out = new pb_bed_s{std::move(bed)};
+    *out = pb::capi::adopt(std::unique_ptr<pb_bed_s>(new pb_bed_s{std::move(bed)}));
   });
 }
 
-void pb_bed_destroy(pb_bed* bed) { delete bed; }
+void pb_bed_destroy(pb_bed* bed) { pb::capi::destroy_handle(bed); }
 
 pb_status pb_bed_info(const pb_bed* bed, int64_t* n, double* lx, double* ly, double* lz, int32_t* flags) {
   return guarded(__func__, [&] {
@@ -130,19 +143,19 @@ pb_status pb_bed_get_centers(const pb_bed* bed, int64_t capacity, double* center
       c[3 * i + 1] = b.y[i];
       c[3 * i + 2] = b.z[i];
     }
-    pb::capi::copy_to_caller(c, capacity, centers);
+    pb::capi::copy_to_caller(c, capacity, centers, "centers");
   });
 }
 
 pb_status pb_bed_get_radii(const pb_bed* bed, int64_t capacity, double* radii) {
-  return guarded(__func__, [&] { pb::capi::copy_to_caller(bed_of(bed).r, capacity, radii); });
+  return guarded(__func__, [&] { pb::capi::copy_to_caller(bed_of(bed).r, capacity, radii, "radii"); });
 }
 
 pb_status pb_bed_read_csv(const char* path, pb_bed** out) {
   return guarded(__func__, [&] {
     require_pointer(path, "path");
     require_pointer(out, "out");
-    *out = new pb_bed_s{pb::read_bed_csv(path)};
+    *out = pb::capi::adopt(std::unique_ptr<pb_bed_s>(new pb_bed_s{pb::read_bed_csv(path)}));
   });
 }
 
@@ -185,7 +198,7 @@ pb_status pb_bed_diameter_histogram(const pb_bed* bed, int64_t n_edges, const do
     const pb::Bed& b = bed_of(bed);
     pb::require_integer_range("n_edges", n_edges, 2, 10000000);
     const auto h = pb::diameter_histogram(b, pb::capi::input_array(edges, n_edges, "edges"));
-    pb::capi::copy_to_caller(h, capacity, counts);
+    pb::capi::copy_to_caller(h, capacity, counts, "counts");
   });
 }
 

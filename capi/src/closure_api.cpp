@@ -8,6 +8,7 @@
 #include "closure/openfoam_entry.h"
 #include "closure/tortuosity_correlations.h"
 #include "guard.h"
+#include "handle_registry.h"
 #include "handles.h"
 #include "props/direct_properties.h"
 #include "psd/gaussian.h"
@@ -131,7 +132,7 @@ pb_status pb_closure_for_distribution(const pb_psd* psd, int32_t law, double por
                                       double mu, double rho, double velocity, int32_t capacity,
                                       double* values) {
   return guarded(__func__, [&] {
-    require_pointer(psd, "psd");
+    pb::capi::require_handle(psd, "psd");
     closure_values(psd->distribution, psd->distribution.moments().sd, law, porosity, tau, mu, rho,
                    velocity, capacity, values);
   });

@@ -1,5 +1,6 @@
 // C entry points for the direct properties (lib/props).
 #include "guard.h"
+#include "handle_registry.h"
 #include "handles.h"
 #include "props/direct_properties.h"
 
@@ -12,7 +13,7 @@ extern "C" {
 pb_status pb_direct_properties(const pb_psd* psd, double porosity, int32_t capacity,
                                double* values) {
   return pb::capi::guarded(__func__, [&] {
-    pb::capi::require_pointer(psd, "psd");
+    pb::capi::require_handle(psd, "psd");
     pb::capi::require_capacity("capacity", capacity, PB_DIRECT_COUNT);
     pb::capi::require_pointer(values, "values");
     const pb::DirectProperties p = pb::direct_properties(psd->distribution, porosity);

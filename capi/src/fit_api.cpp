@@ -3,9 +3,11 @@
 
 #include "array_args.h"
 #include "guard.h"
+#include "handle_registry.h"
 #include "handles.h"
 #include "fit/fit_models.h"
 #include "fit/sensitivity.h"
+#include "util/memory_limit.h"
 
 namespace {
 #include "generated_lists.inc"
@@ -20,7 +22,7 @@ constexpr int64_t kMaxPoints = 10000000;
 constexpr int64_t kMaxEval = 1000000000;
 
 const pb::fit::FitResult& result_of(const pb_fit* fit) {
-  require_pointer(fit, "fit");
+  pb::capi::require_handle(fit, "fit");
   return fit->result;
 }
 
@@ -87,15 +89,17 @@ pb_status pb_fit_models(int64_t n, const double* x, const double* y, const doubl
   return guarded(__func__, [&] {
     require_pointer(out, "out");
     pb::capi::require_length("n", n, 3, kMaxPoints);
+    // x, y, weights, and per model the residuals, the Jacobian (4 parameters) and Ceres's copies.
+    pb::require_memory(static_cast<double>(n) * 512, "a fit of n = " + std::to_string(n) + " points");
     auto result = pb::fit::fit_models(input_array(x, n, "x"), input_array(y, n, "y"),
                                       weights != nullptr ? input_array(weights, n, "weights")
                                                          : std::vector<double>{},
                                       model_mask);
-    *out = new pb_fit_s(std::move(result));
+    *out = pb::capi::adopt(std::make_unique<pb_fit_s>(std::move(result)));
   });
 }
 
-void pb_fit_destroy(pb_fit* fit) { delete fit; }
+void pb_fit_destroy(pb_fit* fit) { pb::capi::destroy_handle(fit); }
 
 pb_status pb_fit_best(const pb_fit* fit, int32_t* model) {
   return guarded(__func__, [&] {
@@ -127,11 +131,11 @@ const char* pb_fit_model_note(const pb_fit* fit, int32_t model) {
 }
 
 pb_status pb_fit_params(const pb_fit* fit, int32_t model, int32_t capacity, double* params) {
-  return guarded(__func__, [&] { pb::capi::copy_to_caller(fitted_model(fit, model).params, capacity, params); });
+  return guarded(__func__, [&] { pb::capi::copy_to_caller(fitted_model(fit, model).params, capacity, params, "params"); });
 }
 
 pb_status pb_fit_stderrs(const pb_fit* fit, int32_t model, int32_t capacity, double* stderrs) {
-  return guarded(__func__, [&] { pb::capi::copy_to_caller(fitted_model(fit, model).stderrs, capacity, stderrs); });
+  return guarded(__func__, [&] { pb::capi::copy_to_caller(fitted_model(fit, model).stderrs, capacity, stderrs, "stderrs"); });
 }
 
 pb_status pb_fit_statistics(const pb_fit* fit, int32_t model, int32_t capacity, double* values) {
@@ -143,12 +147,12 @@ pb_status pb_fit_statistics(const pb_fit* fit, int32_t model, int32_t capacity, 
               w.zeta_critical, static_cast<double>(w.lags), w.ljung_box_q, w.ljung_box_p, w.band,
               static_cast<double>(w.lags_outside_band), static_cast<double>(fit->result.n),
               static_cast<double>(m.params.size()), static_cast<double>(m.iterations)},
-             capacity, values);
+             capacity, values, "values");
   });
 }
 
 pb_status pb_fit_residuals(const pb_fit* fit, int32_t model, int64_t capacity, double* residuals) {
-  return guarded(__func__, [&] { pb::capi::copy_to_caller(fitted_model(fit, model).residuals, capacity, residuals); });
+  return guarded(__func__, [&] { pb::capi::copy_to_caller(fitted_model(fit, model).residuals, capacity, residuals, "residuals"); });
 }
 
 pb_status pb_fit_eval(const pb_fit* fit, int32_t model, int64_t n, const double* x, double* y) {
@@ -201,7 +205,7 @@ pb_status pb_model_eval(int32_t model, int32_t n_params, const double* params, i
                                                      " is out of range; M" + std::to_string(model) +
                                                      " has " + std::to_string(k) + " parameters");
     const std::vector<double> p = input_array(params, k, "params");
-    for (int j = 0; j < k; ++j) pb::require_finite(("params[" + std::to_string(j) + "]").c_str(), p[j]);
+    for (int j = 0; j < k; ++j) pb::require_finite(("params[" + std::to_string(j) + "]").c_str(), p[static_cast<std::size_t>(j)]);
     pb::capi::require_length("n", n, 0, kMaxEval);
     const std::vector<double> xs = input_array(x, n, "x");
     if (n > 0) require_pointer(y, "y");

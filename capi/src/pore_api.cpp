@@ -6,6 +6,7 @@
 
 #include "array_args.h"
 #include "guard.h"
+#include "handle_registry.h"
 #include "handles.h"
 #include "pore/network_vtk.h"
 
@@ -30,7 +31,7 @@ void fill_summary(const pb::pore::PermeabilitySummary& s, double* out) {
 }
 
 const PermeabilityResult& result_of(const pb_pore_result* result) {
-  require_pointer(result, "result");
+  pb::capi::require_handle(result, "result");
   return result->result;
 }
 
@@ -47,15 +48,15 @@ extern "C" {
 pb_status pb_pore_options_create(pb_pore_options** out) {
   return guarded(__func__, [&] {
     require_pointer(out, "out");
-    *out = new pb_pore_options_s;
+    *out = pb::capi::adopt(std::make_unique<pb_pore_options_s>());
   });
 }
 
-void pb_pore_options_destroy(pb_pore_options* options) { delete options; }
+void pb_pore_options_destroy(pb_pore_options* options) { pb::capi::destroy_handle(options); }
 
 pb_status pb_pore_options_set(pb_pore_options* options, const char* key, double value) {
   return guarded(__func__, [&] {
-    require_pointer(options, "options");
+    pb::capi::require_handle(options, "options");
     require_pointer(key, "key");
     pb::pore::set_option(options->options, key, value);
   });
@@ -63,7 +64,7 @@ pb_status pb_pore_options_set(pb_pore_options* options, const char* key, double 
 
 pb_status pb_pore_options_get(const pb_pore_options* options, const char* key, double* value) {
   return guarded(__func__, [&] {
-    require_pointer(options, "options");
+    pb::capi::require_handle(options, "options");
     require_pointer(key, "key");
     require_pointer(value, "value");
     *value = pb::pore::get_option(options->options, key);
@@ -82,7 +83,8 @@ pb_status pb_permeability(const pb_bed* bed, int32_t axis, const pb_pore_options
                           void* user, int32_t summary_capacity, double* summary, pb_pore_result** result) {
   return guarded(__func__, [&] {
     if (result != nullptr) *result = nullptr;
-    require_pointer(bed, "bed");
+    pb::capi::require_handle(bed, "bed");
+    pb::capi::require_handle_or_null(options, "options");
     require_axis(axis);
     if (summary != nullptr) require_capacity("summary_capacity", summary_capacity, PB_PORE_SUMMARY_COUNT);
     const pb::pore::PoreOptions defaults;
@@ -92,11 +94,11 @@ pb_status pb_permeability(const pb_bed* bed, int32_t axis, const pb_pore_options
     auto handle = std::make_unique<pb_pore_result_s>(
         pb::pore::permeability(bed->bed, axis, options != nullptr ? options->options : defaults, callback));
     if (summary != nullptr) fill_summary(handle->result.summary, summary);
-    if (result != nullptr) *result = handle.release();
+    if (result != nullptr) *result = pb::capi::adopt(std::move(handle));
   });
 }
 
-void pb_pore_result_destroy(pb_pore_result* result) { delete result; }
+void pb_pore_result_destroy(pb_pore_result* result) { pb::capi::destroy_handle(result); }
 
 pb_status pb_pore_result_info(const pb_pore_result* result, int32_t* axis, int64_t* pores, int64_t* throats,
                               int32_t* tau_nx, int32_t* tau_ny) {
@@ -120,7 +122,7 @@ pb_status pb_pore_result_get_summary(const pb_pore_result* result, int32_t capac
 }
 
 pb_status pb_pore_result_get_tau_map(const pb_pore_result* result, int64_t capacity, double* tau_map) {
-  return guarded(__func__, [&] { pb::capi::copy_to_caller(result_of(result).tau_map, capacity, tau_map); });
+  return guarded(__func__, [&] { pb::capi::copy_to_caller(result_of(result).tau_map, capacity, tau_map, "tau_map"); });
 }
 
 pb_status pb_pore_result_get_pores(const pb_pore_result* result, int64_t capacity, double* centres,

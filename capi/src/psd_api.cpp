@@ -4,6 +4,7 @@
 
 #include "array_args.h"
 #include "guard.h"
+#include "handle_registry.h"
 #include "handles.h"
 #include "psd/gaussian.h"
 #include "psd/user_distribution.h"
@@ -20,7 +21,7 @@ constexpr int64_t kMaxInputBins = 100000000;  // 10^8 bins = 1.6 GB of input; re
 void hand_out(pb::SizeDistribution distribution, pb_psd** out, const char* function) {
   const double total = distribution.total_count();
   const auto requested = distribution.requested_count();
-  *out = new pb_psd_s(std::move(distribution));
+  *out = pb::capi::adopt(std::make_unique<pb_psd_s>(std::move(distribution)));
   if (requested > 0 && total < static_cast<double>(requested))
     pb::capi::log_message(PB_LOG_INFO, std::string(function) + ": the bin counts sum to " +
                                            pb::format_number(total) + " of the " +
@@ -44,7 +45,7 @@ pb::GaussianSpec gaussian_spec(double d_mean, double sigma, int32_t n_fractions,
 }
 
 const pb::SizeDistribution& distribution_of(const pb_psd* psd) {
-  require_pointer(psd, "psd");
+  pb::capi::require_handle(psd, "psd");
   return psd->distribution;
 }
 
@@ -102,7 +103,7 @@ pb_status pb_psd_create_cumulative(int64_t n_points, const double* diameters,
   });
 }
 
-void pb_psd_destroy(pb_psd* psd) { delete psd; }
+void pb_psd_destroy(pb_psd* psd) { pb::capi::destroy_handle(psd); }
 
 pb_status pb_psd_info(const pb_psd* psd, int64_t* n_bins, int64_t* n_requested,
                       double* total_count) {
@@ -126,11 +127,11 @@ pb_status pb_psd_moments(const pb_psd* psd, double* mean, double* sd, double* d_
 }
 
 pb_status pb_psd_get_diameters(const pb_psd* psd, int64_t capacity, double* diameters) {
-  return guarded(__func__, [&] { pb::capi::copy_to_caller(distribution_of(psd).diameters(), capacity, diameters); });
+  return guarded(__func__, [&] { pb::capi::copy_to_caller(distribution_of(psd).diameters(), capacity, diameters, "diameters"); });
 }
 
 pb_status pb_psd_get_counts(const pb_psd* psd, int64_t capacity, double* counts) {
-  return guarded(__func__, [&] { pb::capi::copy_to_caller(distribution_of(psd).counts(), capacity, counts); });
+  return guarded(__func__, [&] { pb::capi::copy_to_caller(distribution_of(psd).counts(), capacity, counts, "counts"); });
 }
 
 }  // extern "C"

@@ -5,6 +5,7 @@
 
 #include "array_args.h"
 #include "guard.h"
+#include "handle_registry.h"
 #include "handles.h"
 #include "ptm/tortuosity_files.h"
 
@@ -34,7 +35,7 @@ void fill_map(const GridResult& r, double* out) {
 }
 
 const GridResult& result_of(const pb_ptm_result* result) {
-  require_pointer(result, "result");
+  pb::capi::require_handle(result, "result");
   return result->result;
 }
 
@@ -50,15 +51,15 @@ extern "C" {
 pb_status pb_ptm_options_create(pb_ptm_options** out) {
   return guarded(__func__, [&] {
     require_pointer(out, "out");
-    *out = new pb_ptm_options_s;
+    *out = pb::capi::adopt(std::make_unique<pb_ptm_options_s>());
   });
 }
 
-void pb_ptm_options_destroy(pb_ptm_options* options) { delete options; }
+void pb_ptm_options_destroy(pb_ptm_options* options) { pb::capi::destroy_handle(options); }
 
 pb_status pb_ptm_options_set(pb_ptm_options* options, const char* key, double value) {
   return guarded(__func__, [&] {
-    require_pointer(options, "options");
+    pb::capi::require_handle(options, "options");
     require_pointer(key, "key");
     pb::ptm::set_option(options->options, key, value);
   });
@@ -66,7 +67,7 @@ pb_status pb_ptm_options_set(pb_ptm_options* options, const char* key, double va
 
 pb_status pb_ptm_options_get(const pb_ptm_options* options, const char* key, double* value) {
   return guarded(__func__, [&] {
-    require_pointer(options, "options");
+    pb::capi::require_handle(options, "options");
     require_pointer(key, "key");
     require_pointer(value, "value");
     *value = pb::ptm::get_option(options->options, key);
@@ -75,14 +76,14 @@ pb_status pb_ptm_options_get(const pb_ptm_options* options, const char* key, dou
 
 pb_status pb_ptm_options_set_variant(pb_ptm_options* options, const char* variant) {
   return guarded(__func__, [&] {
-    require_pointer(options, "options");
+    pb::capi::require_handle(options, "options");
     require_pointer(variant, "variant");
     pb::ptm::apply_variant(options->options, variant);
   });
 }
 
 const char* pb_ptm_options_variant(const pb_ptm_options* options) {
-  if (options == nullptr) return nullptr;
+  if (!pb::capi::is_live(options, pb::capi::HandleName<pb_ptm_options_s>::value)) return nullptr;
   static const std::vector<std::string> names = [] {
     auto v = pb::ptm::variant_names();
     v.emplace_back("custom");
@@ -116,7 +117,8 @@ pb_status pb_tortuosity_grid(const pb_bed* bed, int32_t nx, int32_t ny, const pb
                              int32_t summary_capacity, double* summary, pb_ptm_result** result) {
   return guarded(__func__, [&] {
     if (result != nullptr) *result = nullptr;
-    require_pointer(bed, "bed");
+    pb::capi::require_handle(bed, "bed");
+    pb::capi::require_handle_or_null(options, "options");
     pb::require_integer_range("nx", nx, 1, 100000);
     pb::require_integer_range("ny", ny, 1, 100000);
     if (tau_map != nullptr) require_capacity("map_capacity", map_capacity, static_cast<long long>(nx) * ny);
@@ -129,11 +131,11 @@ pb_status pb_tortuosity_grid(const pb_bed* bed, int32_t nx, int32_t ny, const pb
         pb::ptm::tortuosity_grid(bed->bed, nx, ny, options != nullptr ? options->options : defaults, callback));
     if (tau_map != nullptr) fill_map(handle->result, tau_map);
     if (summary != nullptr) fill_summary(handle->result.summary, summary);
-    if (result != nullptr) *result = handle.release();
+    if (result != nullptr) *result = pb::capi::adopt(std::move(handle));
   });
 }
 
-void pb_ptm_result_destroy(pb_ptm_result* result) { delete result; }
+void pb_ptm_result_destroy(pb_ptm_result* result) { pb::capi::destroy_handle(result); }
 
 pb_status pb_ptm_result_info(const pb_ptm_result* result, int32_t* nx, int32_t* ny, int64_t* traced_paths,
                              int32_t* has_polylines) {

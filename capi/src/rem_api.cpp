@@ -2,6 +2,7 @@
 #include <string>
 
 #include "guard.h"
+#include "handle_registry.h"
 #include "handles.h"
 #include "rem/rem_engine.h"
 
@@ -28,15 +29,15 @@ extern "C" {
 pb_status pb_rem_options_create(pb_rem_options** out) {
   return guarded(__func__, [&] {
     require_pointer(out, "out");
-    *out = new pb_rem_options_s;
+    *out = pb::capi::adopt(std::make_unique<pb_rem_options_s>());
   });
 }
 
-void pb_rem_options_destroy(pb_rem_options* options) { delete options; }
+void pb_rem_options_destroy(pb_rem_options* options) { pb::capi::destroy_handle(options); }
 
 pb_status pb_rem_options_set(pb_rem_options* options, const char* key, double value) {
   return guarded(__func__, [&] {
-    require_pointer(options, "options");
+    pb::capi::require_handle(options, "options");
     require_pointer(key, "key");
     pb::rem::set_option(options->options, key, value);
   });
@@ -44,7 +45,7 @@ pb_status pb_rem_options_set(pb_rem_options* options, const char* key, double va
 
 pb_status pb_rem_options_get(const pb_rem_options* options, const char* key, double* value) {
   return guarded(__func__, [&] {
-    require_pointer(options, "options");
+    pb::capi::require_handle(options, "options");
     require_pointer(key, "key");
     require_pointer(value, "value");
     *value = pb::rem::get_option(options->options, key);
@@ -64,7 +65,8 @@ pb_status pb_rem_run(pb_bed* bed, double porosity, const pb_rem_options* options
   pb::rem::RemReport result;
   bool report_ready = false;
   const pb_status status = guarded(__func__, [&] {
-    require_pointer(bed, "bed");
+    pb::capi::require_handle(bed, "bed");
+    pb::capi::require_handle_or_null(options, "options");
     pb::capi::require_capacity("capacity", capacity, PB_REM_REPORT_COUNT);
     require_pointer(report, "report");
     if (bed->bed.box.periodic_x || bed->bed.box.periodic_y)

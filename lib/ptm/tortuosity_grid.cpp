@@ -12,6 +12,7 @@
 #include "util/check.h"
 #include "util/compensated_sum.h"
 #include "util/error.h"
+#include "util/memory_limit.h"
 
 namespace pb::ptm {
 namespace {
@@ -124,6 +125,11 @@ GridResult tortuosity_grid(const Bed& bed, int nx, int ny, const PtmOptions& opt
   const std::int64_t n = static_cast<std::int64_t>(nx) * ny;
   if (n > 1000000000)
     throw Error(ErrorKind::ResourceLimit, "nx * ny = " + std::to_string(n) + " start points; at most 10^9 are allowed");
+  // Measured on paper-sized beds (docs/ptm.md): the KD-tree and frame per sphere, and per start
+  // point its map cell, its path record and the polyline of a distinct path.
+  constexpr double kBytesPerSphere = 200, kBytesPerStart = 3000;
+  require_memory(kBytesPerSphere * static_cast<double>(bed.size()) + kBytesPerStart * static_cast<double>(n),
+                 "a tortuosity grid of " + std::to_string(nx) + " x " + std::to_string(ny) + " paths");
   const int threads = options.threads > 0 ? options.threads : std::max(1, omp_get_max_threads());
 
   const PtmBed frame(bed, options.axis);

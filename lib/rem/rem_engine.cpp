@@ -9,6 +9,7 @@
 #include "rem/initial_cloud.h"
 #include "util/check.h"
 #include "util/error.h"
+#include "util/memory_limit.h"
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -21,6 +22,9 @@ constexpr double kPi = 3.14159265358979323846;
 // Reductions (overlaps, energies) are summed per fixed block of 1024 items, then over blocks in
 // order, so the sums - which steer growth and friction - are the same for any thread count.
 constexpr std::size_t kBlock = 1024;
+// Memory of a run per sphere (state, contact springs, cell grid, neighbour lists), measured on
+// a 10 000-sphere run (docs/rem.md), with margin; checked against the memory limit up front.
+constexpr double kBytesPerSphere = 1000;
 constexpr std::int64_t kProgressEvery = 256;
 constexpr std::int64_t kHistoryEvery = 100;
 
@@ -157,6 +161,8 @@ void Engine::setup() {
     throw Error(ErrorKind::ResourceLimit, "the bed has " + std::to_string(n_) +
                                               " spheres, more than max_particles = " +
                                               std::to_string(o_.max_particles));
+  require_memory(kBytesPerSphere * static_cast<double>(n_),
+                 "a Radius Expansion Method run of " + std::to_string(n_) + " spheres");
   require_open_interval("porosity", target_, 0.0, 1.0);
   if (!(o_.initial_porosity > target_))
     throw Error(ErrorKind::OutOfRange, "initial_porosity = " + format_number(o_.initial_porosity) +
@@ -189,6 +195,12 @@ void Engine::setup() {
   mu_ = std::tan(friction_angle_);
 
   const double initial_scale = std::cbrt((1.0 - o_.initial_porosity) * bed_.box.volume() / base_volume_);
+  // r^3 or lx ly lz beyond a double (a valid bed of radius 1e308) would place spheres of radius
+  // 0 or infinity.
+  if (!(std::isfinite(initial_scale) && initial_scale > 0))
+    throw Error(ErrorKind::NumericalFailure, "the container volume " + format_number(bed_.box.volume()) +
+                                                 " m^3 or the spheres' volume " + format_number(base_volume_) +
+                                                 " m^3 is beyond the range of a double");
   place_initial_cloud(bed_, requested_, initial_scale, o_.seed);
   scale_ = initial_scale;
   order_spatially();

@@ -1,6 +1,7 @@
 // Status list, thread-local errors, versions and the log callback of the C API.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <cstring>
 #include <string>
 #include <thread>
@@ -86,6 +87,56 @@ TEST(Log, CallbackSeesErrorsAndInfoAboveItsLevel) {
   ASSERT_EQ(pb_set_log_callback(nullptr, nullptr, PB_LOG_ERROR), PB_OK);
   pb_psd_create_gaussian(-1, 0, 101, 1, PB_COUNTS_FLOOR, 0, &psd);
   EXPECT_EQ(log.levels.size(), 3u);  // the rejected set_log_callback call was logged, then none
+}
+
+TEST(MemoryLimit, RefusesOversizedRequestsUpFrontAndIsConfigurable) {
+  const int64_t initial = pb_memory_limit();
+  EXPECT_GE(initial, int64_t{1} << 20);
+  // N = 10^9 spheres under the default limit: refused at once (64 GB as a bed), nothing allocated.
+  pb_psd* huge = nullptr;
+  ASSERT_EQ(pb_psd_create_gaussian(6.072e-3, 0.1e-3, 101, 1000000000, PB_COUNTS_FLOOR, 0, &huge), PB_OK);
+  pb_bed* bed = nullptr;
+  EXPECT_EQ(pb_bed_create_from_distribution(huge, 0.413, &bed), PB_ERR_RESOURCE_LIMIT);
+  EXPECT_EQ(bed, nullptr);
+  EXPECT_NE(std::string(pb_last_error()).find("memory limit"), std::string::npos) << pb_last_error();
+  // (Above the fixed cap of 10^8 spheres the size itself is out of range.)
+  EXPECT_EQ(pb_bed_create_from_arrays(1000000000, nullptr, nullptr, 1, 1, 1, 0, &bed), PB_ERR_OUT_OF_RANGE);
+
+  // A tight limit refuses what normally fits, and names the way out.
+  ASSERT_EQ(pb_set_memory_limit(int64_t{1} << 20), PB_OK);
+  EXPECT_EQ(pb_memory_limit(), int64_t{1} << 20);
+  pb_psd* psd = nullptr;
+  ASSERT_EQ(pb_psd_create_gaussian(6.072e-3, 0.1e-3, 101, 100000, PB_COUNTS_FLOOR, 0, &psd), PB_OK);
+  EXPECT_EQ(pb_bed_create_from_distribution(psd, 0.413, &bed), PB_ERR_RESOURCE_LIMIT);
+  const std::string text = pb_last_error();
+  EXPECT_NE(text.find("pb_bed_create_from_distribution: a bed of"), std::string::npos) << text;
+  EXPECT_NE(text.find("pb_set_memory_limit"), std::string::npos) << text;
+  EXPECT_NE(text.find("PB_MEMORY_LIMIT"), std::string::npos) << text;
+  // Checked before the arrays are even looked at.
+  EXPECT_EQ(pb_bed_create_from_arrays(50000, nullptr, nullptr, 1, 1, 1, 0, &bed), PB_ERR_RESOURCE_LIMIT);
+
+  // Out of range: unchanged.
+  EXPECT_EQ(pb_set_memory_limit(1000), PB_ERR_OUT_OF_RANGE);
+  EXPECT_NE(std::string(pb_last_error()).find("bytes = 1000 is out of range"), std::string::npos);
+  EXPECT_EQ(pb_set_memory_limit(-1), PB_ERR_OUT_OF_RANGE);
+  EXPECT_EQ(pb_set_memory_limit((int64_t{1} << 50) + 1), PB_ERR_OUT_OF_RANGE);
+  EXPECT_EQ(pb_memory_limit(), int64_t{1} << 20);
+
+  // 0 restores the default, which reads PB_MEMORY_LIMIT (with a suffix) when it is valid.
+  ASSERT_EQ(setenv("PB_MEMORY_LIMIT", "64M", 1), 0);
+  ASSERT_EQ(pb_set_memory_limit(0), PB_OK);
+  EXPECT_EQ(pb_memory_limit(), int64_t{64} << 20);
+  ASSERT_EQ(setenv("PB_MEMORY_LIMIT", "lots", 1), 0);  // invalid: ignored
+  ASSERT_EQ(pb_set_memory_limit(0), PB_OK);
+  ASSERT_EQ(unsetenv("PB_MEMORY_LIMIT"), 0);
+  const int64_t physical_default = pb_memory_limit();
+  ASSERT_EQ(pb_set_memory_limit(0), PB_OK);
+  EXPECT_EQ(pb_memory_limit(), physical_default);
+  ASSERT_EQ(pb_bed_create_from_distribution(psd, 0.413, &bed), PB_OK);
+  pb_bed_destroy(bed);
+  pb_psd_destroy(psd);
+  pb_psd_destroy(huge);
+  if (getenv("PB_MEMORY_LIMIT") == nullptr) EXPECT_EQ(initial, physical_default);
 }
 
 }  // namespace

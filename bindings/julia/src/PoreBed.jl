@@ -47,7 +47,7 @@ export PoreBedError, Distribution
 export gaussian, lognormal, from_bins, from_cumulative
 export nbins, info, moments, diameters, counts
 export direct_properties, direct_property_key, direct_property_unit, direct_property_count
-export set_log_callback
+export set_log_callback, set_memory_limit, memory_limit
 export DIRECT_KEYS
 export Fit, fit_models, best_model, model_info, model_note, model_params, model_stderrs
 export fit_statistics, fit_residuals, fit_eval, fit_sensitivity, fit_statistic_count, fit_statistic_key
@@ -402,6 +402,30 @@ abi_version() = Int(@ccall libporebed.pb_abi_version()::Int32)
 Build description of the running libporebed: version, compiler, build type and features.
 """
 build_info() = unsafe_string(@ccall libporebed.pb_build_info()::Cstring)
+
+# ---- resources ------------------------------------------------------------------------------
+
+"""
+    PoreBed.set_memory_limit(bytes::Integer) -> nothing
+
+Set the process-wide memory limit in bytes; `0` restores the default (the environment variable
+`PB_MEMORY_LIMIT`, else 3/4 of the physical memory), otherwise `1048576 <= bytes <= 2^50`.
+Requests whose memory can be estimated up front (beds, REM runs, tortuosity grids, pore
+networks, fits) that exceed it throw a [`PoreBedError`](@ref) with status
+`PB_ERR_RESOURCE_LIMIT` before anything is allocated.
+"""
+function set_memory_limit(bytes::Integer)
+    b = _cint(Int64, "set_memory_limit", "bytes", bytes)
+    _check(@ccall libporebed.pb_set_memory_limit(b::Int64)::Int32)
+    return nothing
+end
+
+"""
+    PoreBed.memory_limit() -> Int
+
+The memory limit in force, in bytes.
+"""
+memory_limit() = Int(@ccall libporebed.pb_memory_limit()::Int64)
 
 # ---- logging --------------------------------------------------------------------------------
 
@@ -2154,8 +2178,13 @@ function variant(o::PtmOptions)
     isopen(o) || throw(PoreBedError(PB_ERR_NULL_POINTER,
         "PoreBed.variant: options is NULL (closed); it must be an open PtmOptions"))
     name = @ccall libporebed.pb_ptm_options_variant(o::Ptr{Cvoid})::Cstring
-    name == C_NULL && throw(PoreBedError(PB_ERR_INTERNAL,
-        "PoreBed.variant: the library names no rule set for these options"))
+    if name == C_NULL
+        # NULL carries no status: ask a getter of the same handle, which names the cause (a
+        # destroyed handle gives PB_ERR_INVALID_HANDLE).
+        value = Ref{Float64}(0.0)
+        _check(@ccall libporebed.pb_ptm_options_get(o::Ptr{Cvoid}, "threads"::Cstring, value::Ref{Float64})::Int32)
+        throw(PoreBedError(PB_ERR_INTERNAL, "PoreBed.variant: the library names no rule set for these options"))
+    end
     return unsafe_string(name)    # a static string of the library
 end
 
@@ -2537,6 +2566,9 @@ function tortuosity(b::Bed; nx::Integer = 100, ny::Integer = 100, variant = "S0"
                 "PtmOptions; set it in the PtmOptions instead"))
         end
     end
+    # Read the caller's options once before anything is allocated: a destroyed handle is
+    # refused here, before the private copy below could be created at its freed address.
+    options isa PtmOptions && options["threads"]
     # A private copy of the options: the progress function cannot close or change what the run
     # reads.
     opts = PtmOptions()
@@ -2967,6 +2999,9 @@ function permeability(b::Bed; axis = :z,
         isopen(options) || throw(PoreBedError(PB_ERR_NULL_POINTER,
             "PoreBed.permeability: options is closed; it must be an open PoreOptions"))
     end
+    # Read the caller's options once before anything is allocated: a destroyed handle is
+    # refused here, before the private copy below could be created at its freed address.
+    options isa PoreOptions && options["threads"]
     # A private copy of the options: the progress function cannot close or change what the run
     # reads.
     opts = PoreOptions()

@@ -56,7 +56,7 @@ import collections
 import threading
 
 from . import capi
-from ._common import INT32 as _INT32
+from ._common import INT32 as _INT32, INT64 as _INT64
 from ._common import Error  # noqa: F401 (re-exported)
 from ._common import check as _check, integer as _integer, status_arg as _status_arg
 
@@ -138,6 +138,22 @@ def clear_error():
     capi.pb_clear_error()
 
 
+def set_memory_limit(bytes):
+    """Set the process-wide memory limit in bytes (pb_set_memory_limit); 0 restores the default.
+
+    Requests whose memory can be estimated up front (beds, Radius Expansion Method runs,
+    tortuosity grids, pore networks, fits) are refused with Error(status=ERR_RESOURCE_LIMIT)
+    before anything is allocated when the estimate exceeds it. The default is the environment
+    variable PB_MEMORY_LIMIT (bytes, or with a K/M/G suffix), else 3/4 of the physical memory.
+    Otherwise 1048576 (1 MiB) <= bytes <= 2**50."""
+    _check(capi.pb_set_memory_limit(_integer("set_memory_limit", "bytes", bytes, _INT64)))
+
+
+def memory_limit():
+    """The memory limit in force, in bytes (pb_memory_limit)."""
+    return capi.pb_memory_limit()
+
+
 # ---------------------------------------------------------------------------------------------
 # Logging
 # ---------------------------------------------------------------------------------------------
@@ -210,5 +226,5 @@ __all__ = sorted(set(_constant_names) | set(distribution.__all__) | set(fitting.
                  | set(pore.__all__) | {
     "Error", "VersionInfo", "HEADER_VERSION",
     "version", "version_string", "abi_version", "build_info", "status_name", "status_string",
-    "last_error", "clear_error", "set_log_callback",
+    "last_error", "clear_error", "set_log_callback", "set_memory_limit", "memory_limit",
 })

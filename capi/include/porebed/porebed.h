@@ -15,7 +15,18 @@
  *   returns ::PB_ERR_BUFFER_TOO_SMALL and writes nothing.
  * - **Handles** are opaque and typed. Distinct handles may be used from different threads at the
  *   same time; a pb_psd is immutable after creation and may be shared read-only by threads.
- *   Destroy functions accept NULL.
+ *   Destroy functions accept NULL. The library keeps a table of its live handles: a handle that
+ *   was destroyed (or never created by porebed) is refused with ::PB_ERR_INVALID_HANDLE without
+ *   being read, and destroying it again is a no-op. (Only if a new handle of the same type has
+ *   since been created at the same address is the old pointer indistinguishable from it.)
+ * - **Resources.** A request whose memory can be estimated up front (spheres, start points,
+ *   pores, fit points) is refused with ::PB_ERR_RESOURCE_LIMIT before anything is allocated when
+ *   the estimate exceeds the memory limit (pb_set_memory_limit(); by default 3/4 of the
+ *   machine's physical memory, or the environment variable PB_MEMORY_LIMIT in bytes, optionally
+ *   with a K, M or G suffix). Every loop has a budget (REM "max_steps", the PTM's steps per
+ *   path, the pore solve's "max_iterations", Ceres's iterations per fit, and input sizes), and
+ *   the long runs (pb_rem_run(), pb_tortuosity_grid(), pb_permeability()) take a progress
+ *   callback that can cancel them (::PB_ERR_CANCELLED).
  * - **Counts and indices** are int64_t, flags and enums int32_t, reals double, strings
  *   NUL-terminated UTF-8 that stay owned by the library.
  *
@@ -399,6 +410,18 @@ typedef void (*pb_log_fn)(void* user, int32_t level, const char* message);
  * callback.
  */
 PB_API pb_status pb_set_log_callback(pb_log_fn callback, void* user, int32_t min_level);
+
+/**
+ * Set the process-wide memory limit, in bytes, that requests are checked against before they
+ * allocate (see Resources above).
+ * @param bytes 0 restores the default (PB_MEMORY_LIMIT from the environment, else 3/4 of the
+ *              physical memory); otherwise 1048576 (1 MiB) <= bytes <= 2^50
+ * Thread-safe; calls already running keep the limit they started with.
+ */
+PB_API pb_status pb_set_memory_limit(int64_t bytes);
+
+/** The memory limit in force, in bytes (see pb_set_memory_limit()). Thread-safe. */
+PB_API int64_t pb_memory_limit(void);
 
 /**@}*/
 
