@@ -5,9 +5,10 @@
 #define EIGEN_DONT_PARALLELIZE
 
 #include "pore/network_solve.h"
+#include "pore/preconditioned_cg.h"
 
 #include <Eigen/Cholesky>
-#include <Eigen/IterativeLinearSolvers>
+#include <Eigen/IterativeLinearSolvers>  // IncompleteCholesky
 #include <Eigen/SparseCore>
 #include <algorithm>
 #include <array>
@@ -16,6 +17,7 @@
 #include <string>
 
 #include "util/error.h"
+#include "util/check.h"
 
 namespace pb::pore {
 namespace {
@@ -112,7 +114,7 @@ void resolve_merged_fluxes(const NetworkGeometry& g, FlowSolution& s) {
 }  // namespace
 
 FlowSolution solve_flow(const NetworkGeometry& g, int axis, double length, const PoreOptions& options,
-                        double merge_length) {
+                        double merge_length, const std::function<void(double)>& poll) {
   const std::size_t n = g.pores.size();
   FlowSolution s;
   s.boundary.assign(n, kInterior);
@@ -248,27 +250,31 @@ FlowSolution solve_flow(const NetworkGeometry& g, int axis, double length, const
     Eigen::SparseMatrix<double> A(m, m);
     A.setFromTriplets(triplets.begin(), triplets.end());
     {
-    Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper,
-                             Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::NaturalOrdering<int>>>
-        cg;
-    cg.setTolerance(options.tolerance);
-    cg.setMaxIterations(options.max_iterations > 0 ? options.max_iterations : static_cast<int>(std::min<std::int64_t>(20 * m, 2'000'000'000)));
-    cg.compute(A);
-    if (cg.info() != Eigen::Success)
+    Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::NaturalOrdering<int>> preconditioner;
+    preconditioner.compute(A);
+    if (preconditioner.info() != Eigen::Success)
       throw Error(ErrorKind::NumericalFailure, "pore network: the incomplete-Cholesky preconditioner failed");
+    const std::int64_t max_iterations =
+        options.max_iterations > 0 ? options.max_iterations : std::min<std::int64_t>(20 * m, 2'000'000'000);
     // Start from the linear profile between the walls' pressures: fewer iterations, and the same
     // start for every run (deterministic).
     Eigen::VectorXd x0(m);
     for (std::size_t p = 0; p < n; ++p)
       if (unknown[p] >= 0) x0[unknown[p]] = std::clamp(1 - g.pores[p].centre[axis] / length, 0.0, 1.0);
-    const Eigen::VectorXd x = cg.solveWithGuess(rhs, x0);
-    s.iterations = cg.iterations();
-    s.residual = cg.error();
-    if (cg.info() != Eigen::Success || !x.allFinite())
+    Eigen::VectorXd x = x0;
+    // Polled every 16 iterations (~1 ms on 10 000 spheres): the caller's progress and cancel
+    // check, with the digits of the residual gained so far as the fraction done.
+    const CgOutcome cg = preconditioned_cg(
+        A, preconditioner, rhs, x, options.tolerance, max_iterations, 16, [&](std::int64_t, double residual) {
+          if (poll) poll(std::clamp(std::log(residual) / std::log(options.tolerance), 0.0, 1.0));
+        });
+    s.iterations = cg.iterations;
+    s.residual = cg.relative_residual;
+    if (!cg.converged || !x.allFinite())
       throw Error(ErrorKind::NotConverged, "pore network: the pressure solve reached a relative residual of " +
-                                               std::to_string(cg.error()) + " after " +
-                                               std::to_string(cg.iterations()) + " iterations; tolerance is " +
-                                               std::to_string(options.tolerance) + " (options tolerance, max_iterations)");
+                                               format_number(cg.relative_residual) + " after " +
+                                               std::to_string(cg.iterations) + " iterations; tolerance is " +
+                                               format_number(options.tolerance) + " (options tolerance, max_iterations)");
     for (std::size_t p = 0; p < n; ++p)
       if (unknown[p] >= 0) group_pressure[p] = x[unknown[p]];
     }

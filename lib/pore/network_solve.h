@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "pore/pore_geometry.h"
@@ -36,7 +37,9 @@ struct FlowSolution {
 // the inlet and the outlet wall, or a pore touches both (the bed is too thin); NotConverged when
 // the solve misses options.tolerance within the iteration budget.
 // `length`: the box length along the axis (for the starting guess).
+// `poll`: called during the iterative solve with the fraction done (digits of the residual
+// gained / digits wanted); it may throw (pb::Error Cancelled) to stop the run.
 FlowSolution solve_flow(const NetworkGeometry& g, int axis, double length, const PoreOptions& options,
-                        double merge_length);
+                        double merge_length, const std::function<void(double)>& poll = {});
 
 }  // namespace pb::pore

@@ -17,6 +17,7 @@
 #include "pore/regular_triangulation.h"
 #include "pore/shortest_path.h"
 #include "util/error.h"
+#include "util/memory_limit.h"
 
 namespace pb::pore {
 namespace {
@@ -36,6 +37,12 @@ void validate(const Bed& bed, int axis, const PoreOptions& options) {
                                                 " spheres; the pore network needs at least 4");
   if (bed.size() > (std::size_t{1} << 31))
     throw Error(ErrorKind::ResourceLimit, "bed has more than 2^31 spheres; the pore network supports up to 2^31");
+  // Measured (docs/pore.md): 475 MB for 100 000 spheres - triangulation, pores, throats, the
+  // matrix and its incomplete Cholesky factor - grows linearly; plus the shortest-path map.
+  constexpr double kBytesPerSphere = 5000, kBytesPerMapCell = 64;
+  require_memory(kBytesPerSphere * static_cast<double>(bed.size()) +
+                     kBytesPerMapCell * static_cast<double>(options.tau_nx) * static_cast<double>(options.tau_ny),
+                 "the pore network of " + std::to_string(bed.size()) + " spheres");
   if (bed.box.periodic_x || bed.box.periodic_y)
     throw Error(ErrorKind::Unsupported,
                 "bed container is periodic; the pore network supports walled containers only (periodic_x = 0, "
@@ -130,7 +137,8 @@ PermeabilityResult permeability(const Bed& bed, int axis, const PoreOptions& opt
   }
   r_mean /= static_cast<double>(bed.size());
   const double length[3] = {bed.box.lx, bed.box.ly, bed.box.lz};
-  const FlowSolution flow = solve_flow(g, axis, length[axis], options, options.merge_distance * r_mean);
+  const FlowSolution flow = solve_flow(g, axis, length[axis], options, options.merge_distance * r_mean,
+                                       [&](double used) { report(0.5 + 0.3 * used, "solve"); });
   report(0.8, "shortest paths");
 
   PermeabilityResult out;

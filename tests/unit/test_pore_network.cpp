@@ -1,9 +1,14 @@
 // Pore-network permeability and shortest-path tortuosity (lib/pore, DESIGN.md section 14).
 #include <gtest/gtest.h>
 
+#include <Eigen/IterativeLinearSolvers>
+#include <Eigen/SparseCore>
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "pore/permeability.h"
+#include "pore/preconditioned_cg.h"
 #include "pore_lattices.h"
 #include "util/error.h"
 
@@ -194,6 +199,72 @@ TEST(PoreNetwork, CancelThroughProgress) {
   const Bed bed = test::simple_cubic(n, 1e-3, 1e-4);
   int calls = 0;
   EXPECT_THROW(permeability(bed, 2, PoreOptions{}, [&](double, const char*) { return ++calls == 2; }), Error);
+}
+
+TEST(PoreNetwork, CancelDuringThePressureSolve) {
+  // The solve polls the callback every 16 CG iterations, so a cancel request is honoured inside
+  // it rather than after it (it is most of a run).
+  const double size[3] = {12e-3, 12e-3, 24e-3};
+  const Bed bed = test::random_loose_bed(1500, 1e-3, 0.3, size);
+  int solve_calls = 0;
+  double last_fraction = -1;
+  bool monotone = true;
+  try {
+    permeability(bed, 2, PoreOptions{}, [&](double fraction, const char* stage) {
+      if (std::string(stage) != "solve") return false;
+      monotone = monotone && fraction >= last_fraction;
+      last_fraction = fraction;
+      return ++solve_calls == 3;  // the first call is the stage's start; then two polls
+    });
+    ADD_FAILURE() << "not cancelled";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::Cancelled);
+  }
+  EXPECT_EQ(solve_calls, 3);
+  EXPECT_TRUE(monotone);
+  EXPECT_GT(last_fraction, 0.5);  // fractions go 0.5 -> 0.8 over the solve
+  EXPECT_LT(last_fraction, 0.8);
+}
+
+TEST(PoreNetwork, InterruptibleCgGivesEigensIteratesBitForBit) {
+  // preconditioned_cg() claims Eigen's ConjugateGradient iteration verbatim: same x, same count.
+  // A network-like SPD matrix: a weighted graph Laplacian plus a small diagonal shift.
+  const int m = 400;
+  std::vector<Eigen::Triplet<double>> t;
+  std::vector<double> diagonal(m, 1e-3);
+  std::uint64_t state = 3;
+  for (int i = 0; i < m; ++i)
+    for (int k : {i + 1, i + 7, i + 31})
+      if (k < m) {
+        const double g = 1 + 0.5 * test::jitter_unit(state);
+        t.emplace_back(i, k, -g);
+        t.emplace_back(k, i, -g);
+        diagonal[i] += g;
+        diagonal[k] += g;
+      }
+  for (int i = 0; i < m; ++i) t.emplace_back(i, i, diagonal[i]);
+  Eigen::SparseMatrix<double> A(m, m);
+  A.setFromTriplets(t.begin(), t.end());
+  Eigen::VectorXd b(m), x0 = Eigen::VectorXd::Zero(m);
+  for (int i = 0; i < m; ++i) b[i] = std::sin(0.1 * i);
+  Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper,
+                           Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::NaturalOrdering<int>>>
+      eigen_cg;
+  eigen_cg.setTolerance(1e-10);
+  eigen_cg.setMaxIterations(1000);
+  eigen_cg.compute(A);
+  const Eigen::VectorXd expected = eigen_cg.solveWithGuess(b, x0);
+  Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::NaturalOrdering<int>> ic;
+  ic.compute(A);
+  Eigen::VectorXd x = x0;
+  int polls = 0;
+  const CgOutcome out = preconditioned_cg(A, ic, b, x, 1e-10, 1000, 2, [&](std::int64_t, double) { ++polls; });
+  ASSERT_TRUE(out.converged);
+  EXPECT_EQ(out.iterations, eigen_cg.iterations());
+  EXPECT_EQ(out.relative_residual, eigen_cg.error());
+  EXPECT_GT(out.iterations, 4);
+  EXPECT_EQ(polls, out.iterations / 2);
+  for (int i = 0; i < m; ++i) ASSERT_EQ(x[i], expected[i]) << i;
 }
 
 }  // namespace
