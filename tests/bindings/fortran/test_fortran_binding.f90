@@ -14,7 +14,12 @@
 ! the shortest-path tau map, pores and throats against the summary, one thread against two, the
 ! VTK file), the log callback, and a matrix of bad inputs: each must return
 ! the documented status, leave a message naming the argument, reach the log callback once at
-! PB_LOG_ERROR, and leave the program running with previously created handles still usable.
+! PB_LOG_ERROR, and leave the program running with previously created handles still usable
+! (checked after every row). The matrix covers every public procedure that can fail: NULL
+! (unset) handles, arrays too short or of the wrong shape, negative, zero, NaN and +-Inf values,
+! out-of-range enums and indices, bad option keys and values, bad paths, the memory limit, and
+! destroyed handles (first probed in a child process, this program run with
+! --destroyed-handles-probe, so that a crash there is reported instead of ending the run).
 ! Stops with `error stop` only when a check failed (after running every check).
 
 ! A log callback that records what it receives, through the `user` pointer.
@@ -102,7 +107,18 @@ program test_fortran_binding
   integer(c_int64_t), parameter :: bed_n = 300
 
   integer :: n_failures = 0, n_cases = 0, errors_before = 0, n_psd_cases = 0, n_fit_cases = 0
-  integer :: n_bed_cases = 0, n_ptm_cases = 0
+  integer :: n_bed_cases = 0, n_ptm_cases = 0, n_pore_cases = 0, n_limit_cases = 0
+  integer :: n_destroyed_cases = 0, n_crashes = 0
+  ! The destroyed-handle rows run first in a child process given this argument (`probing`: the
+  ! calls are made, nothing is checked), see run_destroyed_handle_rows().
+  character(len=*), parameter :: probe_flag = '--destroyed-handles-probe'
+  logical :: probing = .false.
+  character(len=64) :: argument
+  ! What the survivors of the bad-input matrix hold before it starts (see snapshot_survivors):
+  ! every row must leave them so.
+  logical :: survivors_ready = .false.
+  integer(c_int64_t) :: ref_limit = -1
+  real(c_double) :: ref_rem_seed = -1, ref_ptm_axis = -1, ref_pore_tau_nx = -1
   type(log_record), target :: logrec
   type(progress_record), target :: progrec
   type(pb_psd) :: good, bad, unset, other
@@ -130,6 +146,15 @@ program test_fortran_binding
   nan = ieee_value(nan, ieee_quiet_nan)
   inf = ieee_value(inf, ieee_positive_inf)
 
+  if (command_argument_count() >= 1) then
+    call get_command_argument(1, argument)
+    if (argument == probe_flag) then
+      probing = .true.
+      call test_bad_destroyed_handles()
+      stop
+    end if
+  end if
+
   call test_versions_and_strings()
   call test_paper_gaussian()
   call test_user_distributions()
@@ -139,6 +164,7 @@ program test_fortran_binding
   call test_tortuosity()
   call test_permeability()
   call test_log_callback()
+  call snapshot_survivors()
   call test_bad_inputs()
   n_psd_cases = n_cases
   call test_bad_fit_closure_inputs()
@@ -148,6 +174,12 @@ program test_fortran_binding
   call test_bad_ptm_inputs()
   n_ptm_cases = n_cases - n_psd_cases - n_fit_cases - n_bed_cases
   call test_bad_pore_inputs()
+  n_pore_cases = n_cases - n_psd_cases - n_fit_cases - n_bed_cases - n_ptm_cases
+  call test_bad_limit_inputs()
+  n_limit_cases = n_cases - n_psd_cases - n_fit_cases - n_bed_cases - n_ptm_cases - n_pore_cases
+  call run_destroyed_handle_rows()
+  n_destroyed_cases = n_cases - n_psd_cases - n_fit_cases - n_bed_cases - n_ptm_cases - &
+                      n_pore_cases - n_limit_cases
 
   if (allocated(tmp_prefix)) deallocate(tmp_prefix)  ! main-program data is never freed implicitly
   call pb_psd_destroy(good)
@@ -184,10 +216,12 @@ program test_fortran_binding
   call pb_pore_options_destroy(unsetporeopts)
   call pb_bed_destroy(porelatticebed)
 
-  write(*, '(a, i0, a, i0, a, i0, a, i0, a, i0, a, i0, a)') 'fortran bad-input matrix: ', &
-    n_cases, ' cases (', n_psd_cases, ' distributions and direct properties, ', n_fit_cases, &
-    ' fits and closures, ', n_bed_cases, ' beds and REM, ', n_ptm_cases, ' tortuosity, ', &
-    n_cases - n_psd_cases - n_fit_cases - n_bed_cases - n_ptm_cases, ' permeability), 0 crashes'
+  write(*, '(a, i0, a, i0, a, i0, a, i0, a, i0, a, i0, a, i0, a, i0, a, i0, a)') &
+    'fortran bad-input matrix: ', n_cases, ' cases (', n_psd_cases, &
+    ' distributions and direct properties, ', n_fit_cases, ' fits and closures, ', n_bed_cases, &
+    ' beds and REM, ', n_ptm_cases, ' tortuosity, ', n_pore_cases, ' permeability, ', &
+    n_limit_cases, ' memory limit, ', n_destroyed_cases, ' destroyed handles), ', n_crashes, &
+    ' crashes'
   if (n_failures > 0) then
     write(error_unit, '(i0, a)') n_failures, ' check(s) FAILED'
     error stop 1
@@ -247,6 +281,7 @@ contains
     character(len=:), allocatable :: msg
 
     n_cases = n_cases + 1
+    if (probing) return
     msg = pb_last_error_message()
     call check(ierr == expected, what // ': status ' // pb_status_name(ierr) // ', expected ' // &
                                  pb_status_name(expected))
@@ -274,7 +309,7 @@ contains
   subroutine check_good_handle(what)
     character(len=*), intent(in) :: what
     integer(c_int64_t) :: n_bins
-    real(c_double) :: values(PB_DIRECT_COUNT)
+    real(c_double) :: values(PB_DIRECT_COUNT), value
     integer(c_int32_t) :: status, best, nx
 
     call pb_psd_info(good, n_bins=n_bins, ierr=status)
@@ -303,7 +338,71 @@ contains
       call pb_pore_result_info(goodpore, tau_nx=nx, ierr=status)
       call check(status == PB_OK .and. nx == pore_nx, what // ': good permeability result broken')
     end if
+    if (.not. survivors_ready) return
+    ! the beds of the tortuosity and permeability tests, the options (a failed set changes
+    ! nothing), and the memory limit (a row that lowers it restores it)
+    n_bins = -1
+    call pb_bed_info(latticebed, n=n_bins, ierr=status)
+    call check(status == PB_OK .and. n_bins == 360, what // ': lattice bed broken')
+    n_bins = -1
+    call pb_bed_info(porelatticebed, n=n_bins, ierr=status)
+    call check(status == PB_OK .and. n_bins == pore_spheres, what // ': pore lattice bed broken')
+    value = -1
+    call pb_rem_options_get(goodopts, 'seed', value, status)
+    call check(status == PB_OK .and. value == ref_rem_seed, what // ': REM options changed')
+    value = -1
+    call pb_ptm_options_get(goodptmopts, 'axis', value, status)
+    call check(status == PB_OK .and. value == ref_ptm_axis, what // ': PTM options changed')
+    value = -1
+    call pb_pore_options_get(goodporeopts, 'tau_nx', value, status)
+    call check(status == PB_OK .and. value == ref_pore_tau_nx, what // ': pore options changed')
+    call check(pb_memory_limit() == ref_limit, what // ': the memory limit is ' // &
+               istr(pb_memory_limit()) // ', not ' // istr(ref_limit))
   end subroutine check_good_handle
+
+  ! What the survivors hold before the matrix (check_good_handle compares after every row).
+  subroutine snapshot_survivors()
+    integer(c_int32_t) :: status
+
+    ref_limit = pb_memory_limit()
+    call pb_rem_options_get(goodopts, 'seed', ref_rem_seed, status)
+    call check(status == PB_OK, 'survivors: REM option seed')
+    call pb_ptm_options_get(goodptmopts, 'axis', ref_ptm_axis, status)
+    call check(status == PB_OK, 'survivors: PTM option axis')
+    call pb_pore_options_get(goodporeopts, 'tau_nx', ref_pore_tau_nx, status)
+    call check(status == PB_OK, 'survivors: pore option tau_nx')
+    survivors_ready = .true.
+  end subroutine snapshot_survivors
+
+  ! An invalid input with a documented result and no error - a key getter's '' for an index out
+  ! of range, a destroy of a destroyed handle -: `ok` (that result), no message, nothing logged,
+  ! and the good handles still working.
+  subroutine expect_value(what, ok)
+    character(len=*), intent(in) :: what
+    logical, intent(in) :: ok
+
+    n_cases = n_cases + 1
+    if (probing) return
+    call check(ok, what // ': not the documented result')
+    call check(pb_last_error_message() == '', what // ': left a message')
+    call check(logrec%errors == errors_before, what // ': was logged')
+    call check_good_handle(what)
+    errors_before = logrec%errors
+  end subroutine expect_value
+
+  ! A row that ran with the memory limit lowered: the default is restored at once (`ierr`, the
+  ! row's status, is kept for expect_failure).
+  subroutine restore_memory_limit()
+    integer(c_int32_t) :: status
+    call pb_set_memory_limit(0_c_int64_t, status)
+    call check(status == PB_OK, 'pb_set_memory_limit(0) returned ' // pb_status_name(status))
+  end subroutine restore_memory_limit
+
+  subroutine lower_memory_limit()
+    integer(c_int32_t) :: status
+    call pb_set_memory_limit(2_c_int64_t**20, status)
+    call check(status == PB_OK, 'pb_set_memory_limit(1 MiB) returned ' // pb_status_name(status))
+  end subroutine lower_memory_limit
 
   ! A refusal by the binding itself (C not called): the status, no message, nothing logged,
   ! no handle set, and the good handles still working.
@@ -312,6 +411,7 @@ contains
     integer(c_int32_t), intent(in) :: expected
 
     n_cases = n_cases + 1
+    if (probing) return
     call check(ierr == expected, what // ': status ' // pb_status_name(ierr) // ', expected ' // &
                                  pb_status_name(expected))
     call check(pb_last_error_message() == '', what // ': left a message')
@@ -1175,6 +1275,108 @@ contains
     call pb_set_log_callback(record_log, c_loc(logrec), -1, ierr)
     call expect_failure('log min_level = -1', 'pb_set_log_callback', PB_ERR_OUT_OF_RANGE, &
                         'min_level')
+    call pb_set_log_callback(record_log, c_loc(logrec), -huge(i) - 1, ierr)
+    call expect_failure('log min_level most negative', 'pb_set_log_callback', &
+                        PB_ERR_OUT_OF_RANGE, 'min_level')
+
+    ! --- more Gaussian and log-normal parameters: +-Inf, extremes, out-of-range enums
+    call pb_psd_create_gaussian(inf, sigma, n_f, n_req, PB_COUNTS_FLOOR, 0, bad, ierr)
+    call expect_failure('Inf d_mean', g, PB_ERR_INVALID_ARGUMENT, 'd_mean')
+    call pb_psd_create_gaussian(d_mean, -inf, n_f, n_req, PB_COUNTS_FLOOR, 0, bad, ierr)
+    call expect_failure('-Inf sigma', g, PB_ERR_INVALID_ARGUMENT, 'sigma')
+    call pb_psd_create_gaussian(d_mean, sigma, -huge(n_f) - 1, n_req, PB_COUNTS_FLOOR, 0, bad, ierr)
+    call expect_failure('most negative n_fractions', g, PB_ERR_OUT_OF_RANGE, 'n_fractions')
+    call pb_psd_create_gaussian(d_mean, sigma, n_f, -huge(n_req) - 1, PB_COUNTS_FLOOR, 0, bad, &
+                                ierr)
+    call expect_failure('most negative n_particles', g, PB_ERR_OUT_OF_RANGE, 'n_particles')
+    call pb_psd_create_gaussian(d_mean, sigma, n_f, n_req, 3, 0, bad, ierr)
+    call expect_failure('rounding = 3', g, PB_ERR_OUT_OF_RANGE, 'rounding')
+    call pb_psd_create_gaussian(d_mean, sigma, n_f, n_req, PB_COUNTS_FLOOR, -1, bad, ierr)
+    call expect_failure('flags = -1', g, PB_ERR_OUT_OF_RANGE, 'flags')
+    call pb_psd_create_lognormal(nan, sigma, n_f, n_req, PB_COUNTS_FLOOR, bad, ierr)
+    call expect_failure('lognormal NaN d_mean', l, PB_ERR_INVALID_ARGUMENT, 'd_mean')
+    call pb_psd_create_lognormal(-inf, sigma, n_f, n_req, PB_COUNTS_FLOOR, bad, ierr)
+    call expect_failure('lognormal -Inf d_mean', l, PB_ERR_INVALID_ARGUMENT, 'd_mean')
+    call pb_psd_create_lognormal(d_mean, inf, n_f, n_req, PB_COUNTS_FLOOR, bad, ierr)
+    call expect_failure('lognormal Inf sigma', l, PB_ERR_INVALID_ARGUMENT, 'sigma')
+    call pb_psd_create_lognormal(-d_mean, sigma, n_f, n_req, PB_COUNTS_FLOOR, bad, ierr)
+    call expect_failure('lognormal d_mean < 0', l, PB_ERR_OUT_OF_RANGE, 'd_mean')
+    call pb_psd_create_lognormal(d_mean, sigma, 1000001, n_req, PB_COUNTS_FLOOR, bad, ierr)
+    call expect_failure('lognormal n_fractions > 10^6', l, PB_ERR_OUT_OF_RANGE, 'n_fractions')
+    call pb_psd_create_lognormal(d_mean, sigma, n_f, 0_c_int64_t, PB_COUNTS_FLOOR, bad, ierr)
+    call expect_failure('lognormal n_particles = 0', l, PB_ERR_OUT_OF_RANGE, 'n_particles')
+    call pb_psd_create_lognormal(d_mean, sigma, n_f, 10_c_int64_t**13, PB_COUNTS_FLOOR, bad, ierr)
+    call expect_failure('lognormal n_particles > 10^12', l, PB_ERR_OUT_OF_RANGE, 'n_particles')
+    call pb_psd_create_lognormal(d_mean, sigma, n_f, n_req, -1, bad, ierr)
+    call expect_failure('lognormal rounding = -1', l, PB_ERR_OUT_OF_RANGE, 'rounding')
+
+    ! --- more porosity
+    call pb_direct_properties(good, inf, values, ierr)
+    call expect_failure('Inf porosity', dp, PB_ERR_INVALID_ARGUMENT, 'porosity')
+    call pb_direct_properties(good, -inf, values, ierr)
+    call expect_failure('-Inf porosity', dp, PB_ERR_INVALID_ARGUMENT, 'porosity')
+    call pb_direct_properties_t(good, nan, props, ierr)
+    call expect_failure('NaN porosity (pb_direct_t)', dp, PB_ERR_INVALID_ARGUMENT, 'porosity')
+    call pb_direct_properties_t(good, 0.0_c_double, props, ierr)
+    call expect_failure('porosity = 0 (pb_direct_t)', dp, PB_ERR_OUT_OF_RANGE, 'porosity')
+
+    ! --- more user bins
+    call pb_psd_create_bins([1e-3_c_double, inf], [1.0_c_double, 1.0_c_double], bad, ierr)
+    call expect_failure('bins: Inf diameter', b, PB_ERR_INVALID_ARGUMENT, 'diameters[1]')
+    call pb_psd_create_bins([0.0_c_double, 1e-3_c_double], [1.0_c_double, 1.0_c_double], bad, &
+                            ierr)
+    call expect_failure('bins: zero diameter', b, PB_ERR_OUT_OF_RANGE, 'diameters[0]')
+    call pb_psd_create_bins([1e-3_c_double], [nan], bad, ierr)
+    call expect_failure('bins: NaN count', b, PB_ERR_INVALID_ARGUMENT, 'counts[0]')
+    call pb_psd_create_bins([1e-3_c_double], [inf], bad, ierr)
+    call expect_failure('bins: Inf count', b, PB_ERR_INVALID_ARGUMENT, 'counts[0]')
+    call pb_psd_create_bins([1e-3_c_double], [1.0_c_double, 2.0_c_double], bad, ierr)
+    call expect_refusal('bins: size(counts) > size(diameters)', PB_ERR_INVALID_ARGUMENT)
+    call check(.not. c_associated(bad%ptr), 'bins: size mismatch left a handle')
+
+    ! --- more cumulative curves
+    cd = [1e-3_c_double, 2e-3_c_double, 3e-3_c_double, 4e-3_c_double]
+    call pb_psd_create_cumulative(cd, [0.0_c_double, nan, 0.7_c_double, 1.0_c_double], &
+                                  PB_CUMULATIVE_BY_NUMBER, n_req, PB_COUNTS_FLOOR, bad, ierr)
+    call expect_failure('cumulative NaN fraction', c, PB_ERR_INVALID_ARGUMENT, 'cumulative[1]')
+    call pb_psd_create_cumulative(cd, [-0.1_c_double, 0.2_c_double, 0.7_c_double, 1.0_c_double], &
+                                  PB_CUMULATIVE_BY_MASS, n_req, PB_COUNTS_FLOOR, bad, ierr)
+    call expect_failure('cumulative negative fraction', c, PB_ERR_OUT_OF_RANGE, 'cumulative[0]')
+    call pb_psd_create_cumulative([1e-3_c_double, 2e-3_c_double, 3e-3_c_double, inf], cf, &
+                                  PB_CUMULATIVE_BY_NUMBER, n_req, PB_COUNTS_FLOOR, bad, ierr)
+    call expect_failure('cumulative Inf diameter', c, PB_ERR_INVALID_ARGUMENT, 'diameters[3]')
+    call pb_psd_create_cumulative([0.0_c_double, 2e-3_c_double, 3e-3_c_double, 4e-3_c_double], &
+                                  cf, PB_CUMULATIVE_BY_NUMBER, n_req, PB_COUNTS_FLOOR, bad, ierr)
+    call expect_failure('cumulative zero diameter', c, PB_ERR_OUT_OF_RANGE, 'diameters[0]')
+    call pb_psd_create_cumulative(cd, cf, PB_CUMULATIVE_BY_NUMBER, 10_c_int64_t**13, &
+                                  PB_COUNTS_FLOOR, bad, ierr)
+    call expect_failure('cumulative n_particles > 10^12', c, PB_ERR_OUT_OF_RANGE, 'n_particles')
+    call pb_psd_create_cumulative(cd, cf, -1, n_req, PB_COUNTS_FLOOR, bad, ierr)
+    call expect_failure('cumulative basis = -1', c, PB_ERR_OUT_OF_RANGE, 'basis')
+    call pb_psd_create_cumulative(none, none, PB_CUMULATIVE_BY_NUMBER, n_req, PB_COUNTS_FLOOR, &
+                                  bad, ierr)
+    call expect_failure('cumulative: no points', c, PB_ERR_OUT_OF_RANGE, 'n_points')
+    call pb_psd_create_cumulative(cd, cf(1:3), PB_CUMULATIVE_BY_NUMBER, n_req, PB_COUNTS_FLOOR, &
+                                  bad, ierr)
+    call expect_refusal('cumulative: size(cumulative) /= size(diameters)', PB_ERR_INVALID_ARGUMENT)
+    call check(.not. c_associated(bad%ptr), 'cumulative: size mismatch left a handle')
+
+    ! --- more arrays: getters of the unset handle with a too-small array (the handle first)
+    call pb_psd_get_diameters(unset, small, ierr)
+    call expect_failure('unset handle and a short array', 'pb_psd_get_diameters', &
+                        PB_ERR_NULL_POINTER, 'psd')
+    call pb_direct_properties(good, nan, short, ierr)   ! (the capacity is checked first)
+    call expect_failure('NaN porosity and a short array', dp, PB_ERR_BUFFER_TOO_SMALL, 'capacity')
+
+    ! --- key and unit getters: '' for an index out of range (1-based here)
+    call expect_value('pb_direct_property_key(0)', pb_direct_property_key(0) == '')
+    call expect_value('pb_direct_property_key(count + 1)', &
+                      pb_direct_property_key(PB_DIRECT_COUNT + 1) == '')
+    call expect_value('pb_direct_property_key(most negative)', &
+                      pb_direct_property_key(-huge(i) - 1) == '')
+    call expect_value('pb_direct_property_unit(-1)', pb_direct_property_unit(-1) == '')
+    call expect_value('pb_direct_property_unit(count + 1)', &
+                      pb_direct_property_unit(PB_DIRECT_COUNT + 1) == '')
   end subroutine test_bad_inputs
 
   ! ---------------------------------------------------------------------------------------
@@ -1186,9 +1388,10 @@ contains
     character(len=*), parameter :: cc = 'pb_closure_coefficients', cr = 'pb_closure_runtime'
     character(len=*), parameter :: te = 'pb_tortuosity_correlation_eval'
     real(c_double) :: x(25), y(25), p(4), f(25), stats(PB_FIT_STAT_COUNT), values(PB_CLOSURE_COUNT)
-    real(c_double) :: A, B, t, ind(2)
+    real(c_double) :: A, B, t, ind(2), none(0)
     character(len=:), allocatable :: note, entry
     integer(c_int32_t) :: best
+    logical :: converged
 
     call quadratic_data(x, y)
     A = 2e7_c_double
@@ -1333,6 +1536,232 @@ contains
                                          ierr=ierr)
     call expect_failure('correlation: range past the end', 'pb_tortuosity_correlation_range', &
                         PB_ERR_OUT_OF_RANGE, 'index')
+
+    ! --- more fit inputs: no points, NaN/Inf, weights, masks, models, arrays
+    call quadratic_data(x, y)
+    call pb_fit_models(none, none, PB_MODEL_MASK_ALL, badfit, ierr)
+    call expect_failure('fit: no points', fm, PB_ERR_OUT_OF_RANGE, 'n = 0')
+    x(4) = inf
+    call pb_fit_models(x, y, PB_MODEL_MASK_ALL, badfit, ierr)
+    call expect_failure('fit: Inf x', fm, PB_ERR_INVALID_ARGUMENT, 'x[3]')
+    call quadratic_data(x, y)
+    f = 1
+    f(5) = nan
+    call pb_fit_models(x, y, f, PB_MODEL_MASK_ALL, badfit, ierr)
+    call expect_failure('fit: NaN weight', fm, PB_ERR_INVALID_ARGUMENT, 'weights[4]')
+    f = 1
+    f(1) = 0
+    call pb_fit_models(x, y, f, PB_MODEL_MASK_ALL, badfit, ierr)
+    call expect_failure('fit: weight 0', fm, PB_ERR_OUT_OF_RANGE, 'weights[0]')
+    call pb_fit_models(x, y, -1, badfit, ierr)
+    call expect_failure('fit: model_mask = -1', fm, PB_ERR_OUT_OF_RANGE, 'model_mask')
+    call pb_fit_models(x - 1, y, 2**(PB_MODEL_M6 - 1), badfit, ierr)
+    call expect_failure('fit: only M6, with x <= 0', fm, PB_ERR_OUT_OF_RANGE, 'M6')
+    call pb_fit_model_info(goodfit, 7, converged=converged, ierr=ierr)
+    call expect_failure('fit: model info of model 7', 'pb_fit_model_info', PB_ERR_OUT_OF_RANGE, &
+                        'model')
+    call pb_fit_stderrs(goodfit, 7, p, ierr)
+    call expect_failure('fit: stderrs of model 7', 'pb_fit_stderrs', PB_ERR_OUT_OF_RANGE, 'model')
+    call pb_fit_stderrs(goodfit, PB_MODEL_M2, p(1:2), ierr)
+    call expect_failure('fit: stderrs array of 2 for M2', 'pb_fit_stderrs', &
+                        PB_ERR_BUFFER_TOO_SMALL, 'capacity')
+    call pb_fit_stderrs(unsetfit, PB_MODEL_M2, p, ierr)
+    call expect_failure('unset fit: stderrs', 'pb_fit_stderrs', PB_ERR_NULL_POINTER, 'fit')
+    call pb_fit_residuals(goodfit, 8, f, ierr)
+    call expect_failure('fit: residuals of model 8', 'pb_fit_residuals', PB_ERR_OUT_OF_RANGE, &
+                        'model')
+    call pb_fit_residuals(unsetfit, PB_MODEL_M2, f, ierr)
+    call expect_failure('unset fit: residuals', 'pb_fit_residuals', PB_ERR_NULL_POINTER, 'fit')
+    call pb_fit_statistics(unsetfit, PB_MODEL_M2, stats, ierr)
+    call expect_failure('unset fit: statistics', 'pb_fit_statistics', PB_ERR_NULL_POINTER, 'fit')
+    call pb_fit_eval(goodfit, 9, x, f, ierr)
+    call expect_failure('fit_eval: model 9', 'pb_fit_eval', PB_ERR_OUT_OF_RANGE, 'model')
+    call pb_fit_eval(goodfit, PB_MODEL_M2, [nan], f(1:1), ierr)
+    call expect_failure('fit_eval: x = NaN', 'pb_fit_eval', PB_ERR_INVALID_ARGUMENT, 'x[0]')
+    call pb_fit_sensitivity(goodfit, PB_MODEL_M2, 0.6_c_double, [0.6_c_double], ind(1:1), ierr)
+    call expect_failure('fit_sensitivity: x = x_base', 'pb_fit_sensitivity', PB_ERR_OUT_OF_RANGE, &
+                        'x')
+    call pb_fit_sensitivity(goodfit, PB_MODEL_M2, nan, [0.6_c_double], ind(1:1), ierr)
+    call expect_failure('fit_sensitivity: NaN x_base', 'pb_fit_sensitivity', &
+                        PB_ERR_INVALID_ARGUMENT, 'x_base')
+    call pb_fit_sensitivity(goodfit, 7, 0.05_c_double, [0.6_c_double], ind(1:1), ierr)
+    call expect_failure('fit_sensitivity: model 7', 'pb_fit_sensitivity', PB_ERR_OUT_OF_RANGE, &
+                        'model')
+    call pb_fit_sensitivity(unsetfit, PB_MODEL_M2, 0.05_c_double, [0.6_c_double], ind(1:1), ierr)
+    call expect_failure('unset fit: sensitivity', 'pb_fit_sensitivity', PB_ERR_NULL_POINTER, 'fit')
+    call pb_fit_sensitivity(goodfit, PB_MODEL_M2, 0.05_c_double, x(1:2), ind(1:1), ierr)
+    call expect_refusal('fit_sensitivity: indicator shorter than x', PB_ERR_BUFFER_TOO_SMALL)
+    call pb_model_eval(PB_MODEL_M1, [1.0_c_double, nan], x, f, ierr)
+    call expect_failure('model_eval: NaN parameter', 'pb_model_eval', PB_ERR_INVALID_ARGUMENT, &
+                        'params[1]')
+    call pb_model_eval(PB_MODEL_M6, [1.0_c_double, 2.0_c_double], [0.0_c_double], f, ierr)
+    call expect_failure('model_eval: M6 at x = 0', 'pb_model_eval', PB_ERR_OUT_OF_RANGE, 'x[0]')
+    call pb_model_eval(PB_MODEL_M1, [1.0_c_double, 2.0_c_double], [-inf], f, ierr)
+    call expect_failure('model_eval: x = -Inf', 'pb_model_eval', PB_ERR_INVALID_ARGUMENT, 'x[0]')
+    call pb_model_eval(PB_MODEL_M1, [1.0_c_double, 2.0_c_double], x, f(1:3), ierr)
+    call expect_refusal('model_eval: y shorter than x', PB_ERR_BUFFER_TOO_SMALL)
+    call pb_sensitivity(0.5_c_double, 0.0_c_double, [0.6_c_double], [1.1_c_double], ind(1:1), ierr)
+    call expect_failure('sensitivity: y_base = 0', 'pb_sensitivity', PB_ERR_OUT_OF_RANGE, 'y_base')
+    call pb_sensitivity(0.5_c_double, 1.0_c_double, [nan], [1.1_c_double], ind(1:1), ierr)
+    call expect_failure('sensitivity: x = NaN', 'pb_sensitivity', PB_ERR_INVALID_ARGUMENT, 'x[0]')
+    call pb_sensitivity(0.5_c_double, 1.0_c_double, [0.6_c_double], [inf], ind(1:1), ierr)
+    call expect_failure('sensitivity: y = Inf', 'pb_sensitivity', PB_ERR_INVALID_ARGUMENT, 'y[0]')
+    call pb_sensitivity(0.5_c_double, 1.0_c_double, [0.5_c_double], [1.1_c_double], ind(1:1), ierr)
+    call expect_failure('sensitivity: x = x_base', 'pb_sensitivity', PB_ERR_OUT_OF_RANGE, 'x[0]')
+    call expect_value('pb_model_param_count(7) = 0', pb_model_param_count(7) == 0)
+    call expect_value('pb_model_param_count(0) = 0', pb_model_param_count(0) == 0)
+    call expect_value("pb_model_formula(0) = ''", pb_model_formula(0) == '')
+    call expect_value("pb_model_formula(7) = ''", pb_model_formula(7) == '')
+    call expect_value("pb_fit_statistic_key(0) = ''", pb_fit_statistic_key(0) == '')
+    call expect_value("pb_fit_statistic_key(count + 1) = ''", &
+                      pb_fit_statistic_key(PB_FIT_STAT_COUNT + 1) == '')
+
+    ! --- more closure inputs
+    A = 2e7_c_double
+    B = 2.4e3_c_double
+    call pb_closure_coefficients(-1, porosity, d_mean, 1.0_c_double, A, B, ierr)
+    call expect_failure('closure: law -1', cc, PB_ERR_OUT_OF_RANGE, 'law')
+    call pb_closure_coefficients(PB_LAW_MACDONALD_SMOOTH, 0.0_c_double, d_mean, 1.0_c_double, &
+                                 A, B, ierr)
+    call expect_failure('closure: porosity 0', cc, PB_ERR_OUT_OF_RANGE, 'porosity')
+    call pb_closure_coefficients(PB_LAW_KOZENY_CARMAN, porosity, nan, 1.0_c_double, A, B, ierr)
+    call expect_failure('closure: NaN d32', cc, PB_ERR_INVALID_ARGUMENT, 'd32')
+    call pb_closure_coefficients(PB_LAW_KOZENY_CARMAN, porosity, inf, 1.0_c_double, A, B, ierr)
+    call expect_failure('closure: Inf d32', cc, PB_ERR_INVALID_ARGUMENT, 'd32')
+    call pb_closure_coefficients(PB_LAW_KOZENY_CARMAN_PAPER, porosity, d_mean, 0.5_c_double, &
+                                 A, B, ierr)
+    call expect_failure('closure: tau 0.5 (paper law)', cc, PB_ERR_OUT_OF_RANGE, 'tau')
+    call pb_closure_coefficients(PB_LAW_KOZENY_CARMAN_PAPER, porosity, d_mean, nan, A, B, ierr)
+    call expect_failure('closure: NaN tau (paper law)', cc, PB_ERR_INVALID_ARGUMENT, 'tau')
+    call check(A == 2e7_c_double .and. B == 2.4e3_c_double, 'closure: failed calls changed A, B')
+    call pb_closure_kozeny_carman(nan, 988.0_c_double, 2.5_c_double, 2.0_c_double, A, ierr)
+    call expect_failure('Kozeny-Carman: NaN porosity', 'pb_closure_kozeny_carman', &
+                        PB_ERR_INVALID_ARGUMENT, 'porosity')
+    call pb_closure_kozeny_carman(porosity, 0.0_c_double, 2.5_c_double, 2.0_c_double, A, ierr)
+    call expect_failure('Kozeny-Carman: s0_carman 0', 'pb_closure_kozeny_carman', &
+                        PB_ERR_OUT_OF_RANGE, 's0_carman')
+    call pb_closure_kozeny_carman(porosity, inf, 2.5_c_double, 2.0_c_double, A, ierr)
+    call expect_failure('Kozeny-Carman: Inf s0_carman', 'pb_closure_kozeny_carman', &
+                        PB_ERR_INVALID_ARGUMENT, 's0_carman')
+    call pb_closure_kozeny_carman(porosity, 988.0_c_double, -2.5_c_double, 2.0_c_double, A, ierr)
+    call expect_failure('Kozeny-Carman: k0 < 0', 'pb_closure_kozeny_carman', &
+                        PB_ERR_OUT_OF_RANGE, 'k0')
+    call pb_closure_pressure_gradient(A, -1.0_c_double, 1e-3_c_double, 998.2_c_double, &
+                                      0.01_c_double, t, ierr)
+    call expect_failure('pressure gradient: B < 0', 'pb_closure_pressure_gradient', &
+                        PB_ERR_OUT_OF_RANGE, 'B')
+    call pb_closure_pressure_gradient(A, B, 0.0_c_double, 998.2_c_double, 0.01_c_double, t, ierr)
+    call expect_failure('pressure gradient: mu = 0', 'pb_closure_pressure_gradient', &
+                        PB_ERR_OUT_OF_RANGE, 'mu')
+    call pb_closure_pressure_gradient(A, B, 1e-3_c_double, -998.2_c_double, 0.01_c_double, t, ierr)
+    call expect_failure('pressure gradient: rho < 0', 'pb_closure_pressure_gradient', &
+                        PB_ERR_OUT_OF_RANGE, 'rho')
+    call pb_closure_pressure_gradient(A, B, 1e-3_c_double, 998.2_c_double, nan, t, ierr)
+    call expect_failure('pressure gradient: NaN velocity', 'pb_closure_pressure_gradient', &
+                        PB_ERR_INVALID_ARGUMENT, 'velocity')
+    call pb_closure_pressure_gradient(inf, B, 1e-3_c_double, 998.2_c_double, 0.01_c_double, t, ierr)
+    call expect_failure('pressure gradient: Inf A', 'pb_closure_pressure_gradient', &
+                        PB_ERR_INVALID_ARGUMENT, 'A')
+    call pb_closure_openfoam_entry(nan, B, 'packedBed', 'bedZone', entry, ierr)
+    call expect_failure('OpenFOAM entry: NaN A', ce, PB_ERR_INVALID_ARGUMENT, 'A')
+    call pb_closure_openfoam_entry(A, inf, 'packedBed', 'bedZone', entry, ierr)
+    call expect_failure('OpenFOAM entry: Inf B', ce, PB_ERR_INVALID_ARGUMENT, 'B')
+    call pb_closure_openfoam_entry(A, B, 'packedBed', '', entry, ierr)
+    call expect_failure('OpenFOAM entry: empty cell zone', ce, PB_ERR_INVALID_ARGUMENT, 'cell_zone')
+    call pb_closure_openfoam_entry(A, B, 'packed;Bed', 'bedZone', entry, ierr)
+    call expect_failure('OpenFOAM entry: ";" in the zone name', ce, PB_ERR_INVALID_ARGUMENT, &
+                        'zone_name')
+    call pb_closure_openfoam_entry(A, B, 'packedBed', 'bed' // achar(0) // 'Zone', entry, ierr)
+    call expect_refusal('OpenFOAM entry: NUL in the cell zone', PB_ERR_INVALID_ARGUMENT)
+    call pb_closure_for_distribution(good, 9, porosity, 0.0_c_double, 1e-3_c_double, &
+                                     998.2_c_double, 0.01_c_double, values, ierr)
+    call expect_failure('closure for a distribution: law 9', 'pb_closure_for_distribution', &
+                        PB_ERR_OUT_OF_RANGE, 'law')
+    call pb_closure_for_distribution(good, PB_LAW_ERGUN, nan, 0.0_c_double, 1e-3_c_double, &
+                                     998.2_c_double, 0.01_c_double, values, ierr)
+    call expect_failure('closure for a distribution: NaN porosity', &
+                        'pb_closure_for_distribution', PB_ERR_INVALID_ARGUMENT, 'porosity')
+    call pb_closure_for_distribution(good, PB_LAW_ERGUN, porosity, 0.0_c_double, 0.0_c_double, &
+                                     998.2_c_double, 0.01_c_double, values, ierr)
+    call expect_failure('closure for a distribution: mu = 0', 'pb_closure_for_distribution', &
+                        PB_ERR_OUT_OF_RANGE, 'mu')
+    call pb_closure_for_distribution(good, PB_LAW_ERGUN, porosity, 0.0_c_double, 1e-3_c_double, &
+                                     nan, 0.01_c_double, values, ierr)
+    call expect_failure('closure for a distribution: NaN rho', 'pb_closure_for_distribution', &
+                        PB_ERR_INVALID_ARGUMENT, 'rho')
+    call pb_closure_for_distribution(good, PB_LAW_ERGUN, porosity, 0.0_c_double, 1e-3_c_double, &
+                                     998.2_c_double, inf, values, ierr)
+    call expect_failure('closure for a distribution: Inf velocity', &
+                        'pb_closure_for_distribution', PB_ERR_INVALID_ARGUMENT, 'velocity')
+    call pb_closure_for_distribution(good, PB_LAW_KOZENY_CARMAN_PAPER, porosity, 0.5_c_double, &
+                                     1e-3_c_double, 998.2_c_double, 0.01_c_double, values, ierr)
+    call expect_failure('closure for a distribution: tau 0.5 (paper law)', &
+                        'pb_closure_for_distribution', PB_ERR_OUT_OF_RANGE, 'tau')
+    call pb_closure_for_distribution(good, PB_LAW_ERGUN, porosity, 0.0_c_double, 1e-3_c_double, &
+                                     998.2_c_double, 0.01_c_double, values(1:3), ierr)
+    call expect_failure('closure for a distribution: values of 3', 'pb_closure_for_distribution', &
+                        PB_ERR_BUFFER_TOO_SMALL, 'capacity')
+    call pb_closure_runtime(PB_LAW_ERGUN, 0.0_c_double, sigma, porosity, 0.0_c_double, &
+                            1e-3_c_double, 998.2_c_double, 0.01_c_double, values, ierr)
+    call expect_failure('runtime closure: d_mean = 0', cr, PB_ERR_OUT_OF_RANGE, 'd_mean')
+    call pb_closure_runtime(PB_LAW_ERGUN, nan, sigma, porosity, 0.0_c_double, 1e-3_c_double, &
+                            998.2_c_double, 0.01_c_double, values, ierr)
+    call expect_failure('runtime closure: NaN d_mean', cr, PB_ERR_INVALID_ARGUMENT, 'd_mean')
+    call pb_closure_runtime(PB_LAW_ERGUN, d_mean, -sigma, porosity, 0.0_c_double, 1e-3_c_double, &
+                            998.2_c_double, 0.01_c_double, values, ierr)
+    call expect_failure('runtime closure: sigma < 0', cr, PB_ERR_OUT_OF_RANGE, 'sigma')
+    call pb_closure_runtime(PB_LAW_ERGUN, d_mean, 2e-3_c_double, porosity, 0.0_c_double, &
+                            1e-3_c_double, 998.2_c_double, 0.01_c_double, values, ierr)
+    call expect_failure('runtime closure: sigma >= d_mean / 4', cr, PB_ERR_OUT_OF_RANGE, 'sigma')
+    call pb_closure_runtime(PB_LAW_ERGUN, d_mean, nan, porosity, 0.0_c_double, 1e-3_c_double, &
+                            998.2_c_double, 0.01_c_double, values, ierr)
+    call expect_failure('runtime closure: NaN sigma', cr, PB_ERR_INVALID_ARGUMENT, 'sigma')
+    call pb_closure_runtime(PB_LAW_KOZENY_CARMAN_PAPER, d_mean, sigma, porosity, 0.5_c_double, &
+                            1e-3_c_double, 998.2_c_double, 0.01_c_double, values, ierr)
+    call expect_failure('runtime closure: tau 0.5 (paper law)', cr, PB_ERR_OUT_OF_RANGE, 'tau')
+    call pb_closure_runtime(PB_LAW_ERGUN, d_mean, sigma, porosity, 0.0_c_double, 1e-3_c_double, &
+                            inf, 0.01_c_double, values, ierr)
+    call expect_failure('runtime closure: Inf rho', cr, PB_ERR_INVALID_ARGUMENT, 'rho')
+    call pb_closure_runtime(PB_LAW_ERGUN, d_mean, sigma, porosity, 0.0_c_double, 1e-3_c_double, &
+                            998.2_c_double, nan, values, ierr)
+    call expect_failure('runtime closure: NaN velocity', cr, PB_ERR_INVALID_ARGUMENT, 'velocity')
+    call expect_value("pb_closure_value_key(0) = ''", pb_closure_value_key(0) == '')
+    call expect_value("pb_closure_value_key(count + 1) = ''", &
+                      pb_closure_value_key(PB_CLOSURE_COUNT + 1) == '')
+    call expect_value("pb_closure_value_unit(-1) = ''", pb_closure_value_unit(-1) == '')
+
+    ! --- more tortuosity correlations
+    t = -1
+    call pb_tortuosity_correlation_eval('weissberg', nan, t, ierr)
+    call expect_failure('correlation: NaN porosity', te, PB_ERR_INVALID_ARGUMENT, 'porosity')
+    call pb_tortuosity_correlation_eval('weissberg', 0.0_c_double, t, ierr)
+    call expect_failure('correlation: porosity 0', te, PB_ERR_OUT_OF_RANGE, 'porosity')
+    call pb_tortuosity_correlation_eval('weissberg', -inf, t, ierr)
+    call expect_failure('correlation: -Inf porosity', te, PB_ERR_INVALID_ARGUMENT, 'porosity')
+    call pb_tortuosity_correlation_eval('', 0.4_c_double, t, ierr)
+    call expect_failure('correlation: empty key', te, PB_ERR_INVALID_ARGUMENT, 'key')
+    call pb_tortuosity_correlation_eval_with('archie', 0.4_c_double, nan, t, ierr)
+    call expect_failure('correlation: NaN constant', 'pb_tortuosity_correlation_eval_with', &
+                        PB_ERR_INVALID_ARGUMENT, 'parameter')
+    call pb_tortuosity_correlation_eval_with('no_such_correlation', 0.4_c_double, 1.0_c_double, &
+                                             t, ierr)
+    call expect_failure('correlation: unknown key (with a constant)', &
+                        'pb_tortuosity_correlation_eval_with', PB_ERR_INVALID_ARGUMENT, 'key')
+    call check(t == -1, 'correlation: failed calls changed tau to ' // str(t))
+    call pb_tortuosity_correlation_eval('weiss' // achar(0) // 'berg', 0.4_c_double, t, ierr)
+    call expect_refusal('correlation: NUL in the key', PB_ERR_INVALID_ARGUMENT)
+    call pb_tortuosity_correlation_range(-huge(best) - 1, porosity_min=t, ierr=ierr)
+    call expect_failure('correlation: range of the most negative index', &
+                        'pb_tortuosity_correlation_range', PB_ERR_OUT_OF_RANGE, 'index')
+    call expect_value("pb_tortuosity_correlation_text(0, KEY) = ''", &
+                      pb_tortuosity_correlation_text(0, PB_CORRELATION_KEY) == '')
+    call expect_value("pb_tortuosity_correlation_text(count + 1, KEY) = ''", &
+                      pb_tortuosity_correlation_text(pb_tortuosity_correlation_count() + 1, &
+                                                     PB_CORRELATION_KEY) == '')
+    call expect_value("pb_tortuosity_correlation_text(1, 99) = ''", &
+                      pb_tortuosity_correlation_text(1, 99) == '')
+    call expect_value("pb_tortuosity_correlation_text(1, -1) = ''", &
+                      pb_tortuosity_correlation_text(1, -1) == '')
   end subroutine test_bad_fit_closure_inputs
 
 
@@ -1357,6 +1786,23 @@ contains
     end if
     path = tmp_prefix // name
   end function tmp_path
+
+  ! The folder of tmp_path(): $TMPDIR, or /tmp.
+  function tmp_dir() result(dir)
+    character(len=:), allocatable :: dir
+    character(len=4096) :: buf
+    integer :: length, status
+
+    call get_environment_variable('TMPDIR', buf, length, status)
+    if (status /= 0 .or. length == 0) buf = '/tmp'
+    dir = trim(buf)
+  end function tmp_dir
+
+  ! Whether a file exists.
+  logical function file_exists(path)
+    character(len=*), intent(in) :: path
+    inquire(file=path, exist=file_exists)
+  end function file_exists
 
   subroutine remove_file(path)
     character(len=*), intent(in) :: path
@@ -2394,6 +2840,7 @@ contains
     integer(c_int64_t) :: pairs3(3, 10), n, m
     real(c_double), allocatable :: fluid_volume(:), flux(:)
     type(pb_bed) :: few, twins
+    type(pb_pore_options) :: half_opts
 
     if (.not. c_associated(porelatticebed%ptr) .or. .not. c_associated(goodporeopts%ptr)) then
       call check(.false., 'permeability: no lattice bed or options for the bad-input matrix')
@@ -2540,6 +2987,74 @@ contains
     call pb_pore_result_write_vtk(goodpore, '', ierr)
     call expect_failure('pore VTK: empty path', 'pb_pore_result_write_vtk', &
                         PB_ERR_INVALID_ARGUMENT, 'path')
+
+    ! --- more runs and options: negative, fractional, NaN, tau_nx without tau_ny
+    call pb_permeability(porelatticebed, 5, summary, result=badpore, ierr=ierr)
+    call expect_failure('permeability: axis 5', pm, PB_ERR_OUT_OF_RANGE, 'axis')
+    call pb_permeability(porelatticebed, -huge(nx) - 1, summary, result=badpore, ierr=ierr)
+    call expect_failure('permeability: most negative axis', pm, PB_ERR_OUT_OF_RANGE, 'axis')
+    call pb_permeability(unsetbed, 7, summary, options=unsetporeopts, result=badpore, ierr=ierr)
+    call expect_failure('permeability: unset bed, axis 7, unset options', pm, &
+                        PB_ERR_NULL_POINTER, 'bed')
+    call pb_permeability(porelatticebed, PB_AXIS_Z, summary(1:0), result=badpore, ierr=ierr)
+    call expect_failure('permeability: summary of size 0', pm, PB_ERR_BUFFER_TOO_SMALL, &
+                        'summary_capacity')
+    call pb_pore_options_set(goodporeopts, 'merge_distance', -0.1_c_double, ierr)
+    call expect_failure('pore option: merge_distance < 0', os, PB_ERR_OUT_OF_RANGE, &
+                        'merge_distance')
+    call pb_pore_options_set(goodporeopts, 'interior_fraction', -0.1_c_double, ierr)
+    call expect_failure('pore option: interior_fraction < 0', os, PB_ERR_OUT_OF_RANGE, &
+                        'interior_fraction')
+    call pb_pore_options_set(goodporeopts, 'core_band', -1.0_c_double, ierr)
+    call expect_failure('pore option: core_band < 0', os, PB_ERR_OUT_OF_RANGE, 'core_band')
+    call pb_pore_options_set(goodporeopts, 'tau_nx', 1.5_c_double, ierr)
+    call expect_failure('pore option: tau_nx 1.5', os, PB_ERR_OUT_OF_RANGE, 'tau_nx')
+    call pb_pore_options_set(goodporeopts, 'tau_ny', -1.0_c_double, ierr)
+    call expect_failure('pore option: tau_ny -1', os, PB_ERR_OUT_OF_RANGE, 'tau_ny')
+    call pb_pore_options_set(goodporeopts, 'max_iterations', -1.0_c_double, ierr)
+    call expect_failure('pore option: max_iterations -1', os, PB_ERR_OUT_OF_RANGE, &
+                        'max_iterations')
+    call pb_pore_options_set(goodporeopts, 'margin', nan, ierr)
+    call expect_failure('pore option: NaN margin', os, PB_ERR_INVALID_ARGUMENT, 'margin')
+    call pb_pore_options_set(goodporeopts, 'margin', -1e-3_c_double, ierr)
+    call expect_failure('pore option: margin < 0', os, PB_ERR_OUT_OF_RANGE, 'margin')
+    call pb_pore_options_set(goodporeopts, 'threads', -1.0_c_double, ierr)
+    call expect_failure('pore option: threads -1', os, PB_ERR_OUT_OF_RANGE, 'threads')
+    call pb_pore_options_set(goodporeopts, 'tolerance', 1e-2_c_double, ierr)
+    call expect_failure('pore option: tolerance 1e-2', os, PB_ERR_OUT_OF_RANGE, 'tolerance')
+    call pb_pore_options_set(goodporeopts, '', 1.0_c_double, ierr)
+    call expect_failure('pore option: empty key', os, PB_ERR_INVALID_ARGUMENT, 'key')
+    call pb_pore_options_create(half_opts, ierr)
+    call require_ok('pb_pore_options_create (tau_nx only)')
+    call pb_pore_options_set(half_opts, 'tau_nx', 0.0_c_double, ierr)
+    call require_ok('pb_pore_options_set(tau_nx = 0)')
+    summary = -1
+    call pb_permeability(porelatticebed, PB_AXIS_Z, summary, options=half_opts, result=badpore, &
+                         ierr=ierr)
+    call expect_failure('permeability: tau_nx 0 but tau_ny 100', pm, PB_ERR_OUT_OF_RANGE, 'tau_nx')
+    call check(all(summary == -1), 'permeability: a refused run wrote the summary')
+    call pb_pore_options_destroy(half_opts)
+    call expect_value("pb_pore_option_key(0) = ''", pb_pore_option_key(0) == '')
+    call expect_value("pb_pore_option_key(count + 1) = ''", &
+                      pb_pore_option_key(pb_pore_option_count() + 1) == '')
+    call expect_value("pb_pore_summary_key(0) = ''", pb_pore_summary_key(0) == '')
+    call expect_value("pb_pore_summary_key(count + 1) = ''", &
+                      pb_pore_summary_key(PB_PORE_SUMMARY_COUNT + 1) == '')
+    call expect_value("pb_pore_summary_unit(-1) = ''", pb_pore_summary_unit(-1) == '')
+
+    ! --- more results: arrays of size 0, a directory
+    call pb_pore_result_get_summary(goodpore, summary(1:0), ierr)
+    call expect_failure('pore result: summary of size 0', 'pb_pore_result_get_summary', &
+                        PB_ERR_BUFFER_TOO_SMALL, 'capacity')
+    call pb_pore_result_get_pores(goodpore, pressure=one(1:0), ierr=ierr)
+    call expect_failure('pore result: pressure of size 0', 'pb_pore_result_get_pores', &
+                        PB_ERR_BUFFER_TOO_SMALL, 'capacity')
+    call pb_pore_result_get_throats(goodpore, fluid_area=one(1:0), ierr=ierr)
+    call expect_failure('pore result: fluid_area of size 0', 'pb_pore_result_get_throats', &
+                        PB_ERR_BUFFER_TOO_SMALL, 'capacity')
+    call pb_pore_result_write_vtk(goodpore, tmp_dir(), ierr)
+    call expect_failure('pore VTK: write onto a directory', 'pb_pore_result_write_vtk', PB_ERR_IO, &
+                        tmp_dir())
   end subroutine test_bad_pore_inputs
 
   ! ---------------------------------------------------------------------------------------
@@ -2553,10 +3068,11 @@ contains
     character(len=*), parameter :: bp = 'pb_bed_properties', bh = 'pb_bed_diameter_histogram'
     character(len=*), parameter :: nowhere = '/nonexistent/dir/bed.csv'
     real(c_double) :: report(PB_REM_REPORT_COUNT), v(PB_BED_COUNT), c2(3, 2), value
-    real(c_double) :: centers(3, bed_n), counts(4), c_wrong(2, 2)
+    real(c_double) :: centers(3, bed_n), counts(4), c_wrong(2, 2), none(0)
     integer(c_int64_t) :: n
-    character(len=:), allocatable :: path
-    integer :: unit
+    character(len=:), allocatable :: path, dir
+    character(len=1024) :: junk
+    integer :: unit, k
 
     if (.not. c_associated(goodbed%ptr) .or. .not. c_associated(goodopts%ptr)) then
       call check(.false., 'beds and REM: no good bed or options for the bad-input matrix')
@@ -2691,6 +3207,154 @@ contains
                         '/nonexistent/dir/bed.vtk')
     call pb_bed_read_csv('bed' // achar(0) // '.csv', badbed, ierr)
     call expect_refusal('CSV: NUL in the path', PB_ERR_INVALID_ARGUMENT)
+
+    ! --- more REM options: negative, zero, Inf, out of range, empty key, unset options
+    call pb_rem_options_set(goodopts, 'damping', -0.1_c_double, ierr)
+    call expect_failure('REM option: damping < 0', os, PB_ERR_OUT_OF_RANGE, 'damping')
+    call pb_rem_options_set(goodopts, 'threads', -1.0_c_double, ierr)
+    call expect_failure('REM option: threads -1', os, PB_ERR_OUT_OF_RANGE, 'threads')
+    call pb_rem_options_set(goodopts, 'density', 0.0_c_double, ierr)
+    call expect_failure('REM option: density 0', os, PB_ERR_OUT_OF_RANGE, 'density')
+    call pb_rem_options_set(goodopts, 'contact_time', inf, ierr)
+    call expect_failure('REM option: contact_time Inf', os, PB_ERR_INVALID_ARGUMENT, 'contact_time')
+    call pb_rem_options_set(goodopts, 'initial_porosity', 1.0_c_double, ierr)
+    call expect_failure('REM option: initial_porosity 1', os, PB_ERR_OUT_OF_RANGE, &
+                        'initial_porosity')
+    call pb_rem_options_set(goodopts, '', 1.0_c_double, ierr)
+    call expect_failure('REM option: empty key', os, PB_ERR_INVALID_ARGUMENT, 'key')
+    value = -1
+    call pb_rem_options_get(unsetopts, 'seed', value, ierr)
+    call expect_failure('REM option: get from unset options', 'pb_rem_options_get', &
+                        PB_ERR_NULL_POINTER, 'options')
+    call check(value == -1, 'REM option: failed get changed the value')
+    call expect_value("pb_rem_option_key(0) = ''", pb_rem_option_key(0) == '')
+    call expect_value("pb_rem_option_key(count + 1) = ''", &
+                      pb_rem_option_key(pb_rem_option_count() + 1) == '')
+    call expect_value("pb_rem_report_key(0) = ''", pb_rem_report_key(0) == '')
+    call expect_value("pb_rem_report_key(count + 1) = ''", &
+                      pb_rem_report_key(PB_REM_REPORT_COUNT + 1) == '')
+
+    ! --- more runs (refused before any DEM step)
+    report = -1
+    call pb_rem_run(goodbed, 0.0_c_double, report, goodopts, ierr=ierr)
+    call expect_failure('REM: porosity 0', rr, PB_ERR_OUT_OF_RANGE, 'porosity')
+    call pb_rem_run(goodbed, -inf, report, ierr=ierr)
+    call expect_failure('REM: -Inf porosity', rr, PB_ERR_INVALID_ARGUMENT, 'porosity')
+    call pb_rem_run(goodbed, 0.95_c_double, report, goodopts, ierr=ierr)
+    call expect_failure('REM: porosity above initial_porosity', rr, PB_ERR_OUT_OF_RANGE, &
+                        'initial_porosity')
+    call pb_rem_run(goodbed, bed_porosity, none, goodopts, ierr=ierr)
+    call expect_failure('REM: report of size 0', rr, PB_ERR_BUFFER_TOO_SMALL, 'capacity')
+    call pb_rem_run(unsetbed, -1.0_c_double, report, unsetopts, ierr=ierr)
+    call expect_failure('REM: unset bed, bad porosity, unset options', rr, PB_ERR_NULL_POINTER, &
+                        'bed')
+    call check(all(report == -1), 'REM: a refused run wrote the report')
+
+    ! --- more containers and arrays
+    call pb_bed_create(1.0_c_double, 1.0_c_double, inf, 0, badbed, ierr)
+    call expect_failure('bed: Inf lz', bc, PB_ERR_INVALID_ARGUMENT, 'lz')
+    call pb_bed_create(0.0_c_double, 1.0_c_double, 1.0_c_double, 0, badbed, ierr)
+    call expect_failure('bed: lx 0', bc, PB_ERR_OUT_OF_RANGE, 'lx')
+    call pb_bed_create(1.0_c_double, -inf, 1.0_c_double, 0, badbed, ierr)
+    call expect_failure('bed: -Inf ly', bc, PB_ERR_INVALID_ARGUMENT, 'ly')
+    call pb_bed_create(1.0_c_double, 1.0_c_double, 1.0_c_double, -1, badbed, ierr)
+    call expect_failure('bed: flags -1', bc, PB_ERR_OUT_OF_RANGE, 'flags')
+    c2(2, 1) = 0.25_c_double
+    call pb_bed_create_from_arrays(c2, [nan, 0.2_c_double], 1.0_c_double, 1.0_c_double, &
+                                   1.0_c_double, 0, badbed, ierr)
+    call expect_failure('bed: NaN radius', ba, PB_ERR_INVALID_ARGUMENT, 'sphere 0: radius')
+    call pb_bed_create_from_arrays(c2, [0.2_c_double, -0.2_c_double], 1.0_c_double, &
+                                   1.0_c_double, 1.0_c_double, 0, badbed, ierr)
+    call expect_failure('bed: negative radius', ba, PB_ERR_OUT_OF_RANGE, 'sphere 1: radius')
+    call pb_bed_create_from_arrays(c2, [0.2_c_double, 0.2_c_double], 1.0_c_double, &
+                                   1.0_c_double, nan, 0, badbed, ierr)
+    call expect_failure('bed from arrays: NaN lz', ba, PB_ERR_INVALID_ARGUMENT, 'lz')
+    call pb_bed_create_from_arrays(c2, [0.2_c_double, 0.2_c_double], 1.0_c_double, &
+                                   1.0_c_double, 1.0_c_double, 8, badbed, ierr)
+    call expect_failure('bed from arrays: flags 8', ba, PB_ERR_OUT_OF_RANGE, 'flags')
+    c2(3, 2) = nan
+    call pb_bed_create_from_arrays(c2, [0.2_c_double, 0.2_c_double], 1.0_c_double, &
+                                   1.0_c_double, 1.0_c_double, 0, badbed, ierr)
+    call expect_failure('bed: NaN centre', ba, PB_ERR_INVALID_ARGUMENT, 'sphere 1: coordinate z')
+    c2(3, 2) = 0.25_c_double
+    call pb_bed_create_from_distribution(good, nan, badbed, ierr)
+    call expect_failure('bed from a distribution: NaN porosity', bd, PB_ERR_INVALID_ARGUMENT, &
+                        'porosity')
+    call pb_bed_create_from_distribution(good, 0.0_c_double, badbed, ierr)
+    call expect_failure('bed from a distribution: porosity 0', bd, PB_ERR_OUT_OF_RANGE, 'porosity')
+    call pb_bed_create_from_arrays(c2, [0.2_c_double, 0.2_c_double, 0.2_c_double], &
+                                   1.0_c_double, 1.0_c_double, 1.0_c_double, 0, badbed, ierr)
+    call expect_refusal('bed: size(radii) > size(centers, 2)', PB_ERR_INVALID_ARGUMENT)
+
+    ! --- more getters, properties and histograms
+    call pb_bed_get_centers(unsetbed, centers, ierr)
+    call expect_failure('unset bed: centres', 'pb_bed_get_centers', PB_ERR_NULL_POINTER, 'bed')
+    call pb_bed_get_radii(unsetbed, counts, ierr)
+    call expect_failure('unset bed: radii', 'pb_bed_get_radii', PB_ERR_NULL_POINTER, 'bed')
+    call pb_bed_properties(unsetbed, 10000_c_int64_t, 1_c_int64_t, v, ierr)
+    call expect_failure('unset bed: properties', bp, PB_ERR_NULL_POINTER, 'bed')
+    call pb_bed_diameter_histogram(unsetbed, [1e-3_c_double, 2e-3_c_double], counts, ierr)
+    call expect_failure('unset bed: histogram', bh, PB_ERR_NULL_POINTER, 'bed')
+    call pb_bed_get_radii(goodbed, none, ierr)
+    call expect_failure('bed: radii array of size 0', 'pb_bed_get_radii', &
+                        PB_ERR_BUFFER_TOO_SMALL, 'capacity')
+    call pb_bed_properties(goodbed, 10_c_int64_t**9 + 1, 1_c_int64_t, v, ierr)
+    call expect_failure('bed properties: samples 10^9 + 1', bp, PB_ERR_OUT_OF_RANGE, 'samples')
+    call pb_bed_properties(goodbed, -1_c_int64_t, 1_c_int64_t, v, ierr)
+    call expect_failure('bed properties: samples -1', bp, PB_ERR_OUT_OF_RANGE, 'samples')
+    call pb_bed_properties(goodbed, 10000_c_int64_t, -huge(n) - 1, v, ierr)
+    call expect_failure('bed properties: most negative seed', bp, PB_ERR_OUT_OF_RANGE, 'seed')
+    call pb_bed_properties(goodbed, 10000_c_int64_t, 1_c_int64_t, none, ierr)
+    call expect_failure('bed properties: values of size 0', bp, PB_ERR_BUFFER_TOO_SMALL, 'capacity')
+    call pb_bed_diameter_histogram(goodbed, [5e-3_c_double, nan], counts, ierr)
+    call expect_failure('histogram: NaN edge', bh, PB_ERR_INVALID_ARGUMENT, 'edges[1]')
+    call pb_bed_diameter_histogram(goodbed, [5e-3_c_double, 6e-3_c_double, inf], counts, ierr)
+    call expect_failure('histogram: Inf edge', bh, PB_ERR_INVALID_ARGUMENT, 'edges[2]')
+    call pb_bed_diameter_histogram(goodbed, none, counts, ierr)
+    call expect_failure('histogram: no edges', bh, PB_ERR_OUT_OF_RANGE, 'n_edges')
+    call pb_bed_diameter_histogram(goodbed, [5e-3_c_double, 6e-3_c_double], none, ierr)
+    call expect_failure('histogram: counts of size 0', bh, PB_ERR_BUFFER_TOO_SMALL, 'capacity')
+    call expect_value("pb_bed_property_key(0) = ''", pb_bed_property_key(0) == '')
+    call expect_value("pb_bed_property_key(count + 1) = ''", &
+                      pb_bed_property_key(PB_BED_COUNT + 1) == '')
+    call expect_value("pb_bed_property_unit(-1) = ''", pb_bed_property_unit(-1) == '')
+
+    ! --- more files: a directory, not a bed file, empty paths, the unset bed
+    dir = tmp_dir()
+    call pb_bed_read_csv(dir, badbed, ierr)
+    call expect_failure('CSV: read a directory', 'pb_bed_read_csv', PB_ERR_IO, dir)
+    path = tmp_path('junk.bin')
+    do k = 1, len(junk)
+      junk(k:k) = achar(mod(k - 1, 256))
+    end do
+    open(newunit=unit, file=path, access='stream', form='unformatted', status='replace', &
+         action='write')
+    write(unit) junk
+    close(unit)
+    call pb_bed_read_csv(path, badbed, ierr)
+    call expect_failure('CSV: read a file that is not a bed', 'pb_bed_read_csv', PB_ERR_PARSE, &
+                        path // ':1')
+    call remove_file(path)
+    path = tmp_path('bed_as.vtk')
+    call pb_bed_write_vtk(goodbed, path, ierr)
+    call require_ok('pb_bed_write_vtk (a file that is not CSV)')
+    call pb_bed_read_csv(path, badbed, ierr)
+    call expect_failure('CSV: read a VTK file', 'pb_bed_read_csv', PB_ERR_PARSE, path // ':2')
+    call remove_file(path)
+    call pb_bed_read_csv('', badbed, ierr)   ! (the writers call "" invalid, the reader cannot open it)
+    call expect_failure('CSV: read an empty path', 'pb_bed_read_csv', PB_ERR_IO, "''")
+    call pb_bed_write_csv(goodbed, dir, ierr)
+    call expect_failure('CSV: write onto a directory', 'pb_bed_write_csv', PB_ERR_IO, dir)
+    call pb_bed_write_vtk(goodbed, dir, ierr)
+    call expect_failure('VTK: write onto a directory', 'pb_bed_write_vtk', PB_ERR_IO, dir)
+    call pb_bed_write_vtk(goodbed, '', ierr)
+    call expect_failure('VTK: empty path', 'pb_bed_write_vtk', PB_ERR_INVALID_ARGUMENT, 'path')
+    path = tmp_path('never.vtk')
+    call pb_bed_write_vtk(unsetbed, path, ierr)
+    call expect_failure('VTK: unset bed', 'pb_bed_write_vtk', PB_ERR_NULL_POINTER, 'bed')
+    call check(.not. file_exists(path), 'VTK: a refused write left ' // path)
+    call pb_bed_write_vtk(goodbed, 'bed' // achar(0) // '.vtk', ierr)
+    call expect_refusal('VTK: NUL in the path', PB_ERR_INVALID_ARGUMENT)
   end subroutine test_bad_bed_rem_inputs
 
   ! ---------------------------------------------------------------------------------------
@@ -2878,6 +3542,520 @@ contains
                         PB_ERR_NULL_POINTER, 'result')
     call pb_ptm_result_write_paths_vtk(goodptm, 'tau' // achar(0) // '.vtk', ierr)
     call expect_refusal('paths VTK: NUL in the path', PB_ERR_INVALID_ARGUMENT)
+
+    ! --- more grids: zero, negative, extremes
+    call pb_tortuosity_grid(latticebed, -1, ny, tau, summary, result=badptm, ierr=ierr)
+    call expect_failure('grid: nx = -1', tg, PB_ERR_OUT_OF_RANGE, 'nx')
+    call pb_tortuosity_grid(latticebed, nx, 0, summary=summary, ierr=ierr)
+    call expect_failure('grid: ny = 0', tg, PB_ERR_OUT_OF_RANGE, 'ny')
+    call pb_tortuosity_grid(latticebed, 1, 100001, summary=summary, ierr=ierr)
+    call expect_failure('grid: ny = 100001', tg, PB_ERR_OUT_OF_RANGE, 'ny')
+    call pb_tortuosity_grid(latticebed, -huge(nx) - 1, -huge(nx) - 1, summary=summary, ierr=ierr)
+    call expect_failure('grid: most negative nx and ny', tg, PB_ERR_OUT_OF_RANGE, 'nx')
+    call pb_tortuosity_grid(unsetbed, 0, 0, tau, summary, unsetptmopts, badptm, ierr=ierr)
+    call expect_failure('grid: unset bed, nx = ny = 0, unset options', tg, PB_ERR_NULL_POINTER, &
+                        'bed')
+    call check(all(tau == -1) .and. all(summary == -1), 'grid: a refused grid wrote the outputs')
+
+    ! --- more options: zero, negative, out of range, Inf, unset options
+    call pb_ptm_options_set(goodptmopts, 'step_guard', 0.0_c_double, ierr)
+    call expect_failure('PTM option: step_guard 0', os, PB_ERR_OUT_OF_RANGE, 'step_guard')
+    call pb_ptm_options_set(goodptmopts, 'core_fraction', 0.5_c_double, ierr)
+    call expect_failure('PTM option: core_fraction 0.5', os, PB_ERR_OUT_OF_RANGE, 'core_fraction')
+    call pb_ptm_options_set(goodptmopts, 'vertical_start', 2.0_c_double, ierr)
+    call expect_failure('PTM option: vertical_start 2', os, PB_ERR_OUT_OF_RANGE, 'vertical_start')
+    call pb_ptm_options_set(goodptmopts, 'end_rule', -1.0_c_double, ierr)
+    call expect_failure('PTM option: end_rule -1', os, PB_ERR_OUT_OF_RANGE, 'end_rule')
+    call pb_ptm_options_set(goodptmopts, 'threads', -1.0_c_double, ierr)
+    call expect_failure('PTM option: threads -1', os, PB_ERR_OUT_OF_RANGE, 'threads')
+    call pb_ptm_options_set(goodptmopts, 'start_candidates', 2.0_c_double, ierr)
+    call expect_failure('PTM option: start_candidates 2', os, PB_ERR_OUT_OF_RANGE, &
+                        'start_candidates')
+    call pb_ptm_options_set(goodptmopts, 'close_distance', inf, ierr)
+    call expect_failure('PTM option: close_distance Inf', os, PB_ERR_INVALID_ARGUMENT, &
+                        'close_distance')
+    call pb_ptm_options_set(goodptmopts, 'axis', -1.0_c_double, ierr)
+    call expect_failure('PTM option: axis -1', os, PB_ERR_OUT_OF_RANGE, 'axis')
+    call pb_ptm_options_set(goodptmopts, 'axis', 1.5_c_double, ierr)
+    call expect_failure('PTM option: axis 1.5', os, PB_ERR_OUT_OF_RANGE, 'axis')
+    value = -1
+    call pb_ptm_options_get(unsetptmopts, 'axis', value, ierr)
+    call expect_failure('PTM option: get from unset options', 'pb_ptm_options_get', &
+                        PB_ERR_NULL_POINTER, 'options')
+    call check(value == -1, 'PTM option: failed get changed the value')
+    call pb_ptm_options_set_variant(goodptmopts, '', ierr)
+    call expect_failure('PTM rule set ""', 'pb_ptm_options_set_variant', PB_ERR_INVALID_ARGUMENT, &
+                        'variant')
+    call pb_ptm_options_set_variant(goodptmopts, 's0', ierr)
+    call expect_failure('PTM rule set "s0" (names are case-sensitive)', &
+                        'pb_ptm_options_set_variant', PB_ERR_INVALID_ARGUMENT, 'variant')
+    call expect_value("pb_ptm_options_variant(unset) = ''", pb_ptm_options_variant(unsetptmopts) == '')
+    call expect_value("pb_ptm_option_key(0) = ''", pb_ptm_option_key(0) == '')
+    call expect_value("pb_ptm_option_key(count + 1) = ''", &
+                      pb_ptm_option_key(pb_ptm_option_count() + 1) == '')
+    call expect_value("pb_ptm_variant_name(0) = ''", pb_ptm_variant_name(0) == '')
+    call expect_value("pb_ptm_variant_name(count + 1) = ''", &
+                      pb_ptm_variant_name(pb_ptm_variant_count() + 1) == '')
+    call expect_value("pb_ptm_summary_key(0) = ''", pb_ptm_summary_key(0) == '')
+    call expect_value("pb_ptm_summary_unit(count + 1) = ''", &
+                      pb_ptm_summary_unit(PB_PTM_SUMMARY_COUNT + 1) == '')
+
+    ! --- more results: the unset result everywhere, arrays of size 0, bad files
+    call pb_ptm_result_get_summary(unsetptm, summary, ierr)
+    call expect_failure('unset result: summary', 'pb_ptm_result_get_summary', &
+                        PB_ERR_NULL_POINTER, 'result')
+    call pb_ptm_result_polyline(unsetptm, 1, 1, points, ierr)
+    call expect_failure('unset result: allocated polyline', gp, PB_ERR_NULL_POINTER, 'result')
+    if (allocated(points)) deallocate(points)
+    call pb_ptm_result_write_heatmap_svg(unsetptm, tmp_path('never.svg'), ierr)
+    call expect_failure('heat map: unset result', 'pb_ptm_result_write_heatmap_svg', &
+                        PB_ERR_NULL_POINTER, 'result')
+    call pb_ptm_result_write_paths_vtk(unsetptm, tmp_path('never.vtk'), ierr)
+    call expect_failure('paths VTK: unset result', 'pb_ptm_result_write_paths_vtk', &
+                        PB_ERR_NULL_POINTER, 'result')
+    call check(.not. file_exists(tmp_path('never.svg')), 'a refused heat map left a file')
+    call check(.not. file_exists(tmp_path('never.vtk')), 'a refused paths VTK left a file')
+    call pb_ptm_result_get_summary(goodptm, summary(1:0), ierr)
+    call expect_failure('result: summary of size 0', 'pb_ptm_result_get_summary', &
+                        PB_ERR_BUFFER_TOO_SMALL, 'capacity')
+    call pb_ptm_result_get_paths(goodptm, tau=tau_p(1:0), ierr=ierr)
+    call expect_failure('result: paths tau of size 0', 'pb_ptm_result_get_paths', &
+                        PB_ERR_BUFFER_TOO_SMALL, 'capacity')
+    call pb_ptm_result_write_map_csv(goodptm, tmp_dir(), ierr)
+    call expect_failure('map CSV: write onto a directory', 'pb_ptm_result_write_map_csv', &
+                        PB_ERR_IO, tmp_dir())
+    call pb_ptm_result_write_heatmap_svg(goodptm, '/nonexistent/dir/tau.svg', ierr)
+    call expect_failure('heat map: unwritable path', 'pb_ptm_result_write_heatmap_svg', PB_ERR_IO, &
+                        '/nonexistent/dir/tau.svg')
+    call pb_ptm_result_write_paths_vtk(goodptm, '', ierr)
+    call expect_failure('paths VTK: empty path', 'pb_ptm_result_write_paths_vtk', &
+                        PB_ERR_INVALID_ARGUMENT, 'path')
+    call pb_ptm_result_write_paths_vtk(goodptm, '/nonexistent/dir/paths.vtk', ierr)
+    call expect_failure('paths VTK: unwritable path', 'pb_ptm_result_write_paths_vtk', PB_ERR_IO, &
+                        '/nonexistent/dir/paths.vtk')
+    call pb_ptm_result_get_polyline(goodptm, -huge(nx) - 1, 1, n_points, ierr=ierr)
+    call expect_refusal('polyline: most negative i', PB_ERR_OUT_OF_RANGE)
+    call pb_ptm_result_polyline(goodptm, nx + 1, 1, points, ierr)
+    call expect_refusal('allocated polyline: i = nx + 1', PB_ERR_OUT_OF_RANGE)
+    if (allocated(points)) deallocate(points)
   end subroutine test_bad_ptm_inputs
+
+  ! ---------------------------------------------------------------------------------------
+  ! bad-input matrix: the memory limit
+  ! ---------------------------------------------------------------------------------------
+
+  ! Limits out of range, and requests refused before they allocate: with the limit lowered to
+  ! 1 MiB (restored to the default right after each call, before the checks, which also compare
+  ! the limit with the one before the matrix), and with the default limit (refused at once).
+  subroutine test_bad_limit_inputs()
+    character(len=*), parameter :: sm = 'pb_set_memory_limit'
+    integer(c_int64_t), parameter :: mib = 2_c_int64_t**20, many = 100000
+    real(c_double) :: summary(PB_PTM_SUMMARY_COUNT), pore_summary(PB_PORE_SUMMARY_COUNT)
+    real(c_double), allocatable :: centers(:, :), radii(:), x(:), y(:)
+    type(pb_psd) :: huge_psd
+    integer(c_int64_t) :: start, finish, rate
+    real(c_double) :: seconds
+    integer :: i
+
+    ! --- limits out of range (the limit stays as it was)
+    call pb_set_memory_limit(-1_c_int64_t, ierr)
+    call expect_failure('memory limit -1', sm, PB_ERR_OUT_OF_RANGE, 'bytes = -1 ')
+    call pb_set_memory_limit(1_c_int64_t, ierr)
+    call expect_failure('memory limit 1', sm, PB_ERR_OUT_OF_RANGE, 'bytes = 1 ')
+    call pb_set_memory_limit(mib - 1, ierr)
+    call expect_failure('memory limit 1 MiB - 1', sm, PB_ERR_OUT_OF_RANGE, 'bytes = 1048575')
+    call pb_set_memory_limit(2_c_int64_t**50 + 1, ierr)
+    call expect_failure('memory limit 2^50 + 1', sm, PB_ERR_OUT_OF_RANGE, 'bytes = 1125899906842625')
+    call pb_set_memory_limit(huge(mib), ierr)
+    call expect_failure('memory limit 2^63 - 1', sm, PB_ERR_OUT_OF_RANGE, 'bytes')
+    call pb_set_memory_limit(-huge(mib) - 1, ierr)
+    call expect_failure('memory limit -2^63', sm, PB_ERR_OUT_OF_RANGE, 'bytes')
+
+    ! --- with the limit at 1 MiB
+    call pb_psd_create_gaussian(d_mean, sigma, n_f, 10_c_int64_t**9, PB_COUNTS_LARGEST_REMAINDER, &
+                                0, huge_psd, ierr)
+    call require_ok('pb_psd_create_gaussian (10^9 particles)')
+    call lower_memory_limit()
+    call pb_bed_create_from_distribution(huge_psd, porosity, badbed, ierr)
+    call restore_memory_limit()
+    call expect_failure('a 10^9-sphere Gaussian bed at 1 MiB', 'pb_bed_create_from_distribution', &
+                        PB_ERR_RESOURCE_LIMIT, 'memory limit')
+    allocate(centers(3, many), radii(many), x(10000), y(10000))
+    centers = 0.5_c_double
+    radii = 1e-3_c_double
+    call lower_memory_limit()
+    call pb_bed_create_from_arrays(centers, radii, 1.0_c_double, 1.0_c_double, 1.0_c_double, 0, &
+                                   badbed, ierr)
+    call restore_memory_limit()
+    call expect_failure('a 10^5-sphere bed from arrays at 1 MiB', 'pb_bed_create_from_arrays', &
+                        PB_ERR_RESOURCE_LIMIT, 'memory limit')
+    do i = 1, size(x)
+      x(i) = real(i, c_double) / size(x)
+    end do
+    y = 1 + 2 * x
+    call lower_memory_limit()
+    call pb_fit_models(x, y, PB_MODEL_MASK_ALL, badfit, ierr)
+    call restore_memory_limit()
+    call expect_failure('a fit of 10^4 points at 1 MiB', 'pb_fit_models', PB_ERR_RESOURCE_LIMIT, &
+                        'memory limit')
+    summary = -1
+    call lower_memory_limit()
+    call pb_tortuosity_grid(latticebed, 100000, 100000, summary=summary, result=badptm, ierr=ierr)
+    call restore_memory_limit()
+    call expect_failure('a 10^5 x 10^5 tortuosity grid at 1 MiB', 'pb_tortuosity_grid', &
+                        PB_ERR_RESOURCE_LIMIT, 'nx * ny')
+    call lower_memory_limit()
+    call pb_tortuosity_grid(latticebed, 300, 300, summary=summary, result=badptm, ierr=ierr)
+    call restore_memory_limit()
+    call expect_failure('a 300 x 300 tortuosity grid at 1 MiB', 'pb_tortuosity_grid', &
+                        PB_ERR_RESOURCE_LIMIT, 'memory limit')
+    call check(all(summary == -1), 'memory limit: a refused grid wrote the summary')
+    pore_summary = -1
+    call lower_memory_limit()
+    call pb_permeability(porelatticebed, PB_AXIS_Z, pore_summary, options=goodporeopts, &
+                         result=badpore, ierr=ierr)
+    call restore_memory_limit()
+    call expect_failure('a pore network at 1 MiB', 'pb_permeability', PB_ERR_RESOURCE_LIMIT, &
+                        'memory limit')
+    call check(all(pore_summary == -1), 'memory limit: a refused run wrote the summary')
+
+    ! --- with the default limit: 10^9 spheres, 10^10 start points, refused at once
+    call system_clock(start, rate)
+    call pb_bed_create_from_distribution(huge_psd, porosity, badbed, ierr)
+    call system_clock(finish)
+    seconds = real(finish - start, c_double) / real(max(rate, 1_c_int64_t), c_double)
+    call expect_failure('a 10^9-sphere Gaussian bed, default limit', &
+                        'pb_bed_create_from_distribution', PB_ERR_RESOURCE_LIMIT, 'spheres')
+    call check(seconds < 5, 'a 10^9-sphere bed took ' // str(seconds) // ' s to refuse')
+    call system_clock(start, rate)
+    call pb_tortuosity_grid(latticebed, 100000, 100000, summary=summary, result=badptm, ierr=ierr)
+    call system_clock(finish)
+    seconds = real(finish - start, c_double) / real(max(rate, 1_c_int64_t), c_double)
+    call expect_failure('a 10^5 x 10^5 tortuosity grid, default limit', 'pb_tortuosity_grid', &
+                        PB_ERR_RESOURCE_LIMIT, 'nx * ny')
+    call check(seconds < 5, 'a 10^10-point grid took ' // str(seconds) // ' s to refuse')
+    call pb_tortuosity_grid(latticebed, 40000, 25000, summary=summary, result=badptm, ierr=ierr)
+    call expect_failure('a 40000 x 25000 tortuosity grid, default limit', 'pb_tortuosity_grid', &
+                        PB_ERR_RESOURCE_LIMIT, '40000 x 25000')
+    call pb_psd_destroy(huge_psd)
+    deallocate(centers, radii, x, y)
+  end subroutine test_bad_limit_inputs
+
+  ! ---------------------------------------------------------------------------------------
+  ! bad-input matrix: destroyed handles
+  ! ---------------------------------------------------------------------------------------
+
+  ! A copy of a handle keeps the C pointer that pb_*_destroy() frees (and resets in the
+  ! original): the library's live-handle registry refuses it at every entry point with
+  ! PB_ERR_INVALID_HANDLE, "<argument> is not a live pb_<type>", without reading it, and
+  ! destroying it again is a no-op. Without that registry the calls would read freed memory, so
+  ! they run first in a child process (this program with --destroyed-handles-probe): if it dies,
+  ! the crash is reported here and the rows are not run in this process.
+  subroutine run_destroyed_handle_rows()
+    character(len=4096) :: self
+    character(len=256) :: message
+    integer :: exitstat, cmdstat
+
+    call get_command_argument(0, self)
+    exitstat = -1
+    cmdstat = 0
+    message = ''
+    call execute_command_line('"' // trim(self) // '" ' // probe_flag, wait=.true., &
+                              exitstat=exitstat, cmdstat=cmdstat, cmdmsg=message)
+    if (cmdstat /= 0) then
+      write(*, '(a)') 'destroyed handles: the probe process could not be started (' // &
+                      trim(message) // '); the rows run in this process only'
+    else if (exitstat /= 0) then
+      n_crashes = n_crashes + 1
+      call check(.false., 'destroyed handles: the probe process died (exit status ' // &
+                 istr(int(exitstat, c_int64_t)) // '): a destroyed handle crashes the ' // &
+                 'library; the rows were not run in this process')
+      return
+    end if
+    call test_bad_destroyed_handles()
+  end subroutine run_destroyed_handle_rows
+
+  subroutine test_bad_destroyed_handles()
+    character(len=*), parameter :: psd_dead = 'psd is not a live pb_psd'
+    character(len=*), parameter :: fit_dead = 'fit is not a live pb_fit'
+    character(len=*), parameter :: bed_dead = 'bed is not a live pb_bed'
+    character(len=*), parameter :: rem_dead = 'options is not a live pb_rem_options'
+    character(len=*), parameter :: ptm_dead = 'options is not a live pb_ptm_options'
+    character(len=*), parameter :: ptmr_dead = 'result is not a live pb_ptm_result'
+    character(len=*), parameter :: pore_dead = 'options is not a live pb_pore_options'
+    character(len=*), parameter :: porer_dead = 'result is not a live pb_pore_result'
+    type(pb_psd) :: psd, dead_psd
+    type(pb_fit) :: fit, dead_fit
+    type(pb_bed) :: bed, dead_bed, lattice, pore_lattice
+    type(pb_rem_options) :: rem, dead_rem
+    type(pb_ptm_options) :: ptm, dead_ptm
+    type(pb_ptm_result) :: ptmr, dead_ptmr
+    type(pb_pore_options) :: pore, dead_pore
+    type(pb_pore_result) :: porer, dead_porer
+    type(pb_direct_t) :: props
+    real(c_double) :: x(25), y(25), p(4), f(25), stats(PB_FIT_STAT_COUNT)
+    real(c_double) :: buf(n_f), values(PB_CLOSURE_COUNT), v(PB_BED_COUNT), report(PB_REM_REPORT_COUNT)
+    real(c_double) :: c2(3, 2), r2(3), counts(4), value, tau(3, 2), summary(PB_PTM_SUMMARY_COUNT)
+    real(c_double) :: pore_summary(PB_PORE_SUMMARY_COUNT), tau_p(6), one(1), pts(3, 10)
+    real(c_double), allocatable :: points(:, :)
+    character(len=:), allocatable :: note, path
+    integer(c_int64_t) :: n, n_points
+    integer(c_int32_t) :: best, got_nx
+    logical :: converged
+
+    ! --- pb_psd
+    call pb_psd_create_gaussian(d_mean, sigma, n_f, n_req, PB_COUNTS_LARGEST_REMAINDER, 0, psd, &
+                                ierr)
+    call require_ok('pb_psd_create_gaussian (to destroy)')
+    dead_psd = psd
+    call pb_psd_destroy(psd)
+    call pb_psd_info(dead_psd, n_bins=n, ierr=ierr)
+    call expect_failure('destroyed psd: info', 'pb_psd_info', PB_ERR_INVALID_HANDLE, psd_dead)
+    call pb_psd_moments(dead_psd, mean=value, ierr=ierr)
+    call expect_failure('destroyed psd: moments', 'pb_psd_moments', PB_ERR_INVALID_HANDLE, psd_dead)
+    call pb_psd_get_diameters(dead_psd, buf, ierr)
+    call expect_failure('destroyed psd: diameters', 'pb_psd_get_diameters', &
+                        PB_ERR_INVALID_HANDLE, psd_dead)
+    call pb_psd_get_counts(dead_psd, buf, ierr)
+    call expect_failure('destroyed psd: counts', 'pb_psd_get_counts', PB_ERR_INVALID_HANDLE, &
+                        psd_dead)
+    call pb_direct_properties(dead_psd, porosity, buf(1:PB_DIRECT_COUNT), ierr)
+    call expect_failure('destroyed psd: direct properties', 'pb_direct_properties', &
+                        PB_ERR_INVALID_HANDLE, psd_dead)
+    call pb_direct_properties_t(dead_psd, porosity, props, ierr)
+    call expect_failure('destroyed psd: pb_direct_t', 'pb_direct_properties', &
+                        PB_ERR_INVALID_HANDLE, psd_dead)
+    call pb_closure_for_distribution(dead_psd, PB_LAW_ERGUN, porosity, 0.0_c_double, &
+                                     1e-3_c_double, 998.2_c_double, 0.01_c_double, values, ierr)
+    call expect_failure('destroyed psd: closure', 'pb_closure_for_distribution', &
+                        PB_ERR_INVALID_HANDLE, psd_dead)
+    call pb_bed_create_from_distribution(dead_psd, porosity, badbed, ierr)
+    call expect_failure('destroyed psd: bed', 'pb_bed_create_from_distribution', &
+                        PB_ERR_INVALID_HANDLE, psd_dead)
+    call pb_psd_destroy(dead_psd)
+    call expect_value('destroyed psd: destroyed again', .not. c_associated(dead_psd%ptr))
+
+    ! --- pb_fit
+    call quadratic_data(x, y)
+    call pb_fit_models(x, y, PB_MODEL_MASK_ALL, fit, ierr)
+    call require_ok('pb_fit_models (to destroy)')
+    dead_fit = fit
+    call pb_fit_destroy(fit)
+    call pb_fit_best(dead_fit, best, ierr)
+    call expect_failure('destroyed fit: best', 'pb_fit_best', PB_ERR_INVALID_HANDLE, fit_dead)
+    call pb_fit_model_info(dead_fit, PB_MODEL_M2, converged=converged, ierr=ierr)
+    call expect_failure('destroyed fit: model info', 'pb_fit_model_info', PB_ERR_INVALID_HANDLE, &
+                        fit_dead)
+    call pb_fit_model_note(dead_fit, PB_MODEL_M2, note, ierr)
+    call expect_failure('destroyed fit: note', 'pb_fit_model_note', PB_ERR_INVALID_HANDLE, fit_dead)
+    call pb_fit_params(dead_fit, PB_MODEL_M2, p, ierr)
+    call expect_failure('destroyed fit: params', 'pb_fit_params', PB_ERR_INVALID_HANDLE, fit_dead)
+    call pb_fit_stderrs(dead_fit, PB_MODEL_M2, p, ierr)
+    call expect_failure('destroyed fit: stderrs', 'pb_fit_stderrs', PB_ERR_INVALID_HANDLE, fit_dead)
+    call pb_fit_statistics(dead_fit, PB_MODEL_M2, stats, ierr)
+    call expect_failure('destroyed fit: statistics', 'pb_fit_statistics', PB_ERR_INVALID_HANDLE, &
+                        fit_dead)
+    call pb_fit_residuals(dead_fit, PB_MODEL_M2, f, ierr)
+    call expect_failure('destroyed fit: residuals', 'pb_fit_residuals', PB_ERR_INVALID_HANDLE, &
+                        fit_dead)
+    call pb_fit_eval(dead_fit, PB_MODEL_M2, x, f, ierr)
+    call expect_failure('destroyed fit: eval', 'pb_fit_eval', PB_ERR_INVALID_HANDLE, fit_dead)
+    call pb_fit_sensitivity(dead_fit, PB_MODEL_M2, 0.05_c_double, x, f, ierr)
+    call expect_failure('destroyed fit: sensitivity', 'pb_fit_sensitivity', &
+                        PB_ERR_INVALID_HANDLE, fit_dead)
+    call pb_fit_destroy(dead_fit)
+    call expect_value('destroyed fit: destroyed again', .not. c_associated(dead_fit%ptr))
+
+    ! --- pb_bed (and pb_rem_options, used on a live bed)
+    c2 = reshape([0.25_c_double, 0.25_c_double, 0.25_c_double, &
+                  0.55_c_double, 0.25_c_double, 0.25_c_double], [3, 2])
+    call pb_bed_create_from_arrays(c2, [0.2_c_double, 0.2_c_double], 1.0_c_double, 1.0_c_double, &
+                                   1.0_c_double, 0, bed, ierr)
+    call require_ok('pb_bed_create_from_arrays (to destroy)')
+    dead_bed = bed
+    call pb_bed_destroy(bed)
+    call pb_bed_info(dead_bed, n=n, ierr=ierr)
+    call expect_failure('destroyed bed: info', 'pb_bed_info', PB_ERR_INVALID_HANDLE, bed_dead)
+    call pb_bed_get_centers(dead_bed, c2, ierr)
+    call expect_failure('destroyed bed: centres', 'pb_bed_get_centers', PB_ERR_INVALID_HANDLE, &
+                        bed_dead)
+    call pb_bed_get_radii(dead_bed, r2, ierr)
+    call expect_failure('destroyed bed: radii', 'pb_bed_get_radii', PB_ERR_INVALID_HANDLE, bed_dead)
+    call pb_bed_properties(dead_bed, 10000_c_int64_t, 1_c_int64_t, v, ierr)
+    call expect_failure('destroyed bed: properties', 'pb_bed_properties', PB_ERR_INVALID_HANDLE, &
+                        bed_dead)
+    call pb_bed_diameter_histogram(dead_bed, [0.1_c_double, 0.5_c_double], counts, ierr)
+    call expect_failure('destroyed bed: histogram', 'pb_bed_diameter_histogram', &
+                        PB_ERR_INVALID_HANDLE, bed_dead)
+    path = tmp_path('dead.csv')
+    call pb_bed_write_csv(dead_bed, path, ierr)
+    call expect_failure('destroyed bed: CSV', 'pb_bed_write_csv', PB_ERR_INVALID_HANDLE, bed_dead)
+    if (.not. probing) call check(.not. file_exists(path), 'destroyed bed: wrote ' // path)
+    path = tmp_path('dead.vtk')
+    call pb_bed_write_vtk(dead_bed, path, ierr)
+    call expect_failure('destroyed bed: VTK', 'pb_bed_write_vtk', PB_ERR_INVALID_HANDLE, bed_dead)
+    if (.not. probing) call check(.not. file_exists(path), 'destroyed bed: wrote ' // path)
+    report = -1
+    call pb_rem_run(dead_bed, bed_porosity, report, ierr=ierr)
+    call expect_failure('destroyed bed: REM', 'pb_rem_run', PB_ERR_INVALID_HANDLE, bed_dead)
+    call pb_tortuosity_grid(dead_bed, 3, 2, tau, summary, result=badptm, ierr=ierr)
+    call expect_failure('destroyed bed: tortuosity grid', 'pb_tortuosity_grid', &
+                        PB_ERR_INVALID_HANDLE, bed_dead)
+    call pb_permeability(dead_bed, PB_AXIS_Z, pore_summary, result=badpore, ierr=ierr)
+    call expect_failure('destroyed bed: permeability', 'pb_permeability', PB_ERR_INVALID_HANDLE, &
+                        bed_dead)
+    call pb_bed_destroy(dead_bed)
+    call expect_value('destroyed bed: destroyed again', .not. c_associated(dead_bed%ptr))
+
+    call pb_rem_options_create(rem, ierr)
+    call require_ok('pb_rem_options_create (to destroy)')
+    dead_rem = rem
+    call pb_rem_options_destroy(rem)
+    call pb_rem_options_set(dead_rem, 'seed', 2.0_c_double, ierr)
+    call expect_failure('destroyed REM options: set', 'pb_rem_options_set', &
+                        PB_ERR_INVALID_HANDLE, rem_dead)
+    value = -1
+    call pb_rem_options_get(dead_rem, 'seed', value, ierr)
+    call expect_failure('destroyed REM options: get', 'pb_rem_options_get', &
+                        PB_ERR_INVALID_HANDLE, rem_dead)
+    if (.not. probing) call check(value == -1, 'destroyed REM options: get changed the value')
+    call pb_bed_create_from_arrays(c2, [0.2_c_double, 0.2_c_double], 1.0_c_double, 1.0_c_double, &
+                                   1.0_c_double, 0, bed, ierr)
+    call require_ok('pb_bed_create_from_arrays (live)')
+    call pb_rem_run(bed, bed_porosity, report, dead_rem, ierr=ierr)
+    call expect_failure('destroyed REM options: REM on a live bed', 'pb_rem_run', &
+                        PB_ERR_INVALID_HANDLE, rem_dead)
+    if (.not. probing) call check(all(report == -1), 'destroyed handles: a refused run wrote')
+    call pb_bed_destroy(bed)
+    call pb_rem_options_destroy(dead_rem)
+    call expect_value('destroyed REM options: destroyed again', .not. c_associated(dead_rem%ptr))
+
+    ! --- pb_ptm_options and pb_ptm_result (on a live lattice bed)
+    call make_lattice_bed(lattice)
+    call pb_ptm_options_create(ptm, ierr)
+    call require_ok('pb_ptm_options_create (to destroy)')
+    dead_ptm = ptm
+    call pb_ptm_options_destroy(ptm)
+    call pb_ptm_options_set(dead_ptm, 'margin', 0.0_c_double, ierr)
+    call expect_failure('destroyed PTM options: set', 'pb_ptm_options_set', &
+                        PB_ERR_INVALID_HANDLE, ptm_dead)
+    call pb_ptm_options_get(dead_ptm, 'margin', value, ierr)
+    call expect_failure('destroyed PTM options: get', 'pb_ptm_options_get', &
+                        PB_ERR_INVALID_HANDLE, ptm_dead)
+    call pb_ptm_options_set_variant(dead_ptm, 'S2', ierr)
+    call expect_failure('destroyed PTM options: rule set', 'pb_ptm_options_set_variant', &
+                        PB_ERR_INVALID_HANDLE, ptm_dead)
+    call expect_value("destroyed PTM options: variant = ''", pb_ptm_options_variant(dead_ptm) == '')
+    tau = -1
+    call pb_tortuosity_grid(lattice, 3, 2, tau, summary, dead_ptm, badptm, ierr=ierr)
+    call expect_failure('destroyed PTM options: grid on a live bed', 'pb_tortuosity_grid', &
+                        PB_ERR_INVALID_HANDLE, ptm_dead)
+    if (.not. probing) call check(all(tau == -1), 'destroyed handles: a refused grid wrote')
+    call pb_ptm_options_destroy(dead_ptm)
+    call expect_value('destroyed PTM options: destroyed again', .not. c_associated(dead_ptm%ptr))
+
+    call pb_tortuosity_grid(lattice, 3, 2, result=ptmr, ierr=ierr)
+    call require_ok('pb_tortuosity_grid (to destroy)')
+    dead_ptmr = ptmr
+    call pb_ptm_result_destroy(ptmr)
+    call pb_ptm_result_info(dead_ptmr, nx=got_nx, ierr=ierr)
+    call expect_failure('destroyed PTM result: info', 'pb_ptm_result_info', &
+                        PB_ERR_INVALID_HANDLE, ptmr_dead)
+    ! (get_map, get_polyline and the pore result's get_tau_map ask C for the result's size
+    ! first, so for a set handle the message comes from pb_*_result_info)
+    call pb_ptm_result_get_map(dead_ptmr, tau, ierr)
+    call expect_failure('destroyed PTM result: map', 'pb_ptm_result_info', &
+                        PB_ERR_INVALID_HANDLE, ptmr_dead)
+    call pb_ptm_result_get_summary(dead_ptmr, summary, ierr)
+    call expect_failure('destroyed PTM result: summary', 'pb_ptm_result_get_summary', &
+                        PB_ERR_INVALID_HANDLE, ptmr_dead)
+    call pb_ptm_result_get_paths(dead_ptmr, tau=tau_p, ierr=ierr)
+    call expect_failure('destroyed PTM result: paths', 'pb_ptm_result_get_paths', &
+                        PB_ERR_INVALID_HANDLE, ptmr_dead)
+    n_points = -1
+    call pb_ptm_result_get_polyline(dead_ptmr, 1, 1, n_points, pts, ierr)
+    call expect_failure('destroyed PTM result: polyline', 'pb_ptm_result_info', &
+                        PB_ERR_INVALID_HANDLE, ptmr_dead)
+    call pb_ptm_result_polyline(dead_ptmr, 1, 1, points, ierr)
+    call expect_failure('destroyed PTM result: allocated polyline', 'pb_ptm_result_info', &
+                        PB_ERR_INVALID_HANDLE, ptmr_dead)
+    if (allocated(points)) deallocate(points)
+    path = tmp_path('dead_map.csv')
+    call pb_ptm_result_write_map_csv(dead_ptmr, path, ierr)
+    call expect_failure('destroyed PTM result: map CSV', 'pb_ptm_result_write_map_csv', &
+                        PB_ERR_INVALID_HANDLE, ptmr_dead)
+    if (.not. probing) call check(.not. file_exists(path), 'destroyed result: wrote ' // path)
+    path = tmp_path('dead.svg')
+    call pb_ptm_result_write_heatmap_svg(dead_ptmr, path, ierr)
+    call expect_failure('destroyed PTM result: heat map', 'pb_ptm_result_write_heatmap_svg', &
+                        PB_ERR_INVALID_HANDLE, ptmr_dead)
+    if (.not. probing) call check(.not. file_exists(path), 'destroyed result: wrote ' // path)
+    path = tmp_path('dead_paths.vtk')
+    call pb_ptm_result_write_paths_vtk(dead_ptmr, path, ierr)
+    call expect_failure('destroyed PTM result: paths VTK', 'pb_ptm_result_write_paths_vtk', &
+                        PB_ERR_INVALID_HANDLE, ptmr_dead)
+    if (.not. probing) call check(.not. file_exists(path), 'destroyed result: wrote ' // path)
+    call pb_ptm_result_destroy(dead_ptmr)
+    call expect_value('destroyed PTM result: destroyed again', .not. c_associated(dead_ptmr%ptr))
+    call pb_bed_destroy(lattice)
+
+    ! --- pb_pore_options and pb_pore_result (on a live pore lattice bed)
+    call make_pore_lattice_bed(pore_lattice)
+    call pb_pore_options_create(pore, ierr)
+    call require_ok('pb_pore_options_create (to destroy)')
+    dead_pore = pore
+    call pb_pore_options_destroy(pore)
+    call pb_pore_options_set(dead_pore, 'tau_nx', 2.0_c_double, ierr)
+    call expect_failure('destroyed pore options: set', 'pb_pore_options_set', &
+                        PB_ERR_INVALID_HANDLE, pore_dead)
+    call pb_pore_options_get(dead_pore, 'tau_nx', value, ierr)
+    call expect_failure('destroyed pore options: get', 'pb_pore_options_get', &
+                        PB_ERR_INVALID_HANDLE, pore_dead)
+    pore_summary = -1
+    call pb_permeability(pore_lattice, PB_AXIS_Z, pore_summary, options=dead_pore, &
+                         result=badpore, ierr=ierr)
+    call expect_failure('destroyed pore options: permeability on a live bed', 'pb_permeability', &
+                        PB_ERR_INVALID_HANDLE, pore_dead)
+    if (.not. probing) call check(all(pore_summary == -1), 'destroyed handles: a refused run wrote')
+    call pb_pore_options_destroy(dead_pore)
+    call expect_value('destroyed pore options: destroyed again', .not. c_associated(dead_pore%ptr))
+
+    call pb_pore_options_create(pore, ierr)
+    call require_ok('pb_pore_options_create (for a result)')
+    call pb_pore_options_set(pore, 'tau_nx', 2.0_c_double, ierr)
+    call require_ok('pb_pore_options_set(tau_nx)')
+    call pb_pore_options_set(pore, 'tau_ny', 2.0_c_double, ierr)
+    call require_ok('pb_pore_options_set(tau_ny)')
+    call pb_pore_options_set(pore, 'threads', 1.0_c_double, ierr)
+    call require_ok('pb_pore_options_set(threads)')
+    call pb_permeability(pore_lattice, PB_AXIS_Z, options=pore, result=porer, ierr=ierr)
+    call require_ok('pb_permeability (to destroy)')
+    call pb_pore_options_destroy(pore)
+    dead_porer = porer
+    call pb_pore_result_destroy(porer)
+    call pb_pore_result_info(dead_porer, pores=n, ierr=ierr)
+    call expect_failure('destroyed pore result: info', 'pb_pore_result_info', &
+                        PB_ERR_INVALID_HANDLE, porer_dead)
+    call pb_pore_result_get_summary(dead_porer, pore_summary, ierr)
+    call expect_failure('destroyed pore result: summary', 'pb_pore_result_get_summary', &
+                        PB_ERR_INVALID_HANDLE, porer_dead)
+    call pb_pore_result_get_tau_map(dead_porer, tau(1:2, 1:2), ierr)
+    call expect_failure('destroyed pore result: tau map', 'pb_pore_result_info', &
+                        PB_ERR_INVALID_HANDLE, porer_dead)
+    call pb_pore_result_get_pores(dead_porer, fluid_volume=one, ierr=ierr)
+    call expect_failure('destroyed pore result: pores', 'pb_pore_result_get_pores', &
+                        PB_ERR_INVALID_HANDLE, porer_dead)
+    call pb_pore_result_get_throats(dead_porer, flux=one, ierr=ierr)
+    call expect_failure('destroyed pore result: throats', 'pb_pore_result_get_throats', &
+                        PB_ERR_INVALID_HANDLE, porer_dead)
+    path = tmp_path('dead_network.vtk')
+    call pb_pore_result_write_vtk(dead_porer, path, ierr)
+    call expect_failure('destroyed pore result: VTK', 'pb_pore_result_write_vtk', &
+                        PB_ERR_INVALID_HANDLE, porer_dead)
+    if (.not. probing) call check(.not. file_exists(path), 'destroyed result: wrote ' // path)
+    call pb_pore_result_destroy(dead_porer)
+    call expect_value('destroyed pore result: destroyed again', .not. c_associated(dead_porer%ptr))
+    call pb_bed_destroy(pore_lattice)
+  end subroutine test_bad_destroyed_handles
 
 end program test_fortran_binding

@@ -109,10 +109,80 @@ const LOG_LOCK = ReentrantLock()
 const LOGGED = Tuple{Int32,String}[]
 record_log(level, message) = lock(() -> push!(LOGGED, (level, message)), LOG_LOCK)
 
+# (true, f()) if f() returns, or (false, the exception) if it throws.
+function returned(f)
+    try
+        return (true, f())
+    catch err
+        return (false, err)
+    end
+end
+
+# f() with the memory limit at `limit` bytes (1 MiB); the default is restored afterwards, whatever
+# happens.
+function at_memory_limit(f, limit = 2^20)
+    PoreBed.set_memory_limit(limit)
+    try
+        return f()
+    finally
+        PoreBed.set_memory_limit(0)
+    end
+end
+
+# f(), which must throw at once: an ErrorException instead when the refusal took longer than
+# `seconds` (a request too big to run is refused before anything is allocated or computed).
+function refused_fast(f, seconds = 5.0)
+    start = time()
+    try
+        return f()
+    finally
+        elapsed = time() - start
+        elapsed > seconds && error("the refusal took $(elapsed) s, more than $(seconds) s")
+    end
+end
+
+# A bed of a Gaussian of 10^9 whole spheres (the distribution itself has 101 bins).
+function huge_gaussian_bed()
+    psd = gaussian(D_MEAN, SIGMA; n_fractions = 101, n_particles = 10^9,
+                   rounding = PB_COUNTS_LARGEST_REMAINDER)
+    try
+        return bed_from_distribution(psd, PHI)
+    finally
+        close(psd)
+    end
+end
+
+# f(obj) for a new `make()` (a Distribution, Fit, Bed, options or result) that holds the pointer
+# of its own handle, destroyed just before by close: the library's live-handle registry refuses
+# it at every entry point (PB_ERR_INVALID_HANDLE, "<argument> is not a live pb_<type>") and
+# destroying it again is a no-op. Nothing of the same type is made between the close and the call,
+# so no live handle can have taken the freed address. Afterwards obj holds NULL again, so that its
+# finalizer does not destroy whatever handle may later live at that address.
+function with_dead(f, make)
+    obj = make()
+    ptr = obj.ptr
+    close(obj)
+    obj.ptr = ptr
+    try
+        return f(obj)
+    finally
+        obj.ptr = C_NULL
+    end
+end
+
+# The groups of the bad-input matrix, in the order of the summary line.
+const MATRIX_GROUPS = ["distributions, fits and closures", "beds and the Radius Expansion Method",
+                       "geometric tortuosity", "permeability", "memory limit", "destroyed handles"]
+
+# (group, case, call, status, needle) of each row of `rows` = (case, call, status, needle).
+tagged(group, rows) = [(group, row...) for row in rows]
+
 # ---- bad inputs ------------------------------------------------------------------------------
 # Each case must throw a PoreBedError with the right status name and a message naming the
 # argument; a distribution made before must still work after each failure; every failure of the
-# C library reaches the log callback at PB_LOG_ERROR and is the thread's last_error().
+# C library reaches the log callback at PB_LOG_ERROR and is the thread's last_error(). A case
+# whose status is `nothing` is an invalid input with a documented result and no error (the
+# needle is that result): it must return it and log nothing.
 function bad_input_cases(good::Distribution, closed::Distribution, good_fit::Fit, closed_fit::Fit,
                          good_bed::Bed, closed_bed::Bed, ptm_bed::Bed, ptm_result::TortuosityResult,
                          closed_result::TortuosityResult, pore_bed::Bed, pore_result::PermeabilityResult,
@@ -121,7 +191,7 @@ function bad_input_cases(good::Distribution, closed::Distribution, good_fit::Fit
     IO_, PARSE = "PB_ERR_IO", "PB_ERR_PARSE"
     d3 = [1e-3, 2e-3, 3e-3]
     x3, y3 = [1.0, 2.0, 3.0], [1.0, 2.5, 2.0]
-    return [
+    psd_fit_closure = [
         # (case, call, status name, text the message must contain)
         ("sigma < 0", () -> gaussian(D_MEAN, -1e-3), OOR, "sigma"),
         ("sigma < 0 (lognormal)", () -> lognormal(D_MEAN, -1e-3), OOR, "sigma"),
@@ -243,6 +313,8 @@ function bad_input_cases(good::Distribution, closed::Distribution, good_fit::Fit
         ("tortuosity: porosity = NaN", () -> tortuosity("weissberg", NaN), INV, "porosity"),
         ("tortuosity: parameter out of range", () -> tortuosity("archie", 0.4, 11.0), OOR, "parameter"),
         ("tortuosity: parameter of a correlation without one", () -> tortuosity("weissberg", 0.4, 1.0), INV, "parameter"),
+    ]
+    bed_rem = [
         # Beds. The C library's messages count spheres from 0.
         ("bed: lx < 0", () -> Bed(-1.0, 1, 1), OOR, "lx = -1"),
         ("bed: lz = 0", () -> Bed(1, 1, 0), OOR, "lz = 0"),
@@ -296,6 +368,8 @@ function bad_input_cases(good::Distribution, closed::Distribution, good_fit::Fit
         ("rem: empty bed", () -> generate!(Bed(1, 1, 1), PHI), OOR, "no spheres"),
         ("rem: periodic container", () -> generate!(Bed(1, 1, 1; periodic_x = true), PHI), "PB_ERR_UNSUPPORTED", "walled"),
         ("rem_report_key(18)", () -> rem_report_key(18), OOR, "i = 18"),
+    ]
+    ptm = [
         # Geometric tortuosity (the Path Tracking Method): grid, bed, options, result handle.
         ("ptm: nx = 0", () -> tortuosity(ptm_bed; nx = 0, ny = 5), OOR, "nx = 0"),
         ("ptm: ny = -3", () -> tortuosity(ptm_bed; nx = 7, ny = -3), OOR, "ny = -3"),
@@ -345,6 +419,8 @@ function bad_input_cases(good::Distribution, closed::Distribution, good_fit::Fit
         ("ptm: closed result (map csv)", () -> write_map_csv(closed_result, files.unused), NUL, "result"),
         ("ptm_summary_key(0)", () -> ptm_summary_key(0), OOR, "i = 0"),
         ("ptm_summary_unit(23)", () -> ptm_summary_unit(23), OOR, "i = 23"),
+    ]
+    pore = [
         # Permeability from the pore network: bed, axis, options, result handle.
         ("pore: 3 spheres", () -> permeability(pore_lattice_bed(pore_lattice_centers()[:, 1:3])), INV, "bed has 3 spheres"),
         ("pore: 2 spheres", () -> permeability(good_bed), INV, "bed has 2 spheres"),
@@ -383,7 +459,212 @@ function bad_input_cases(good::Distribution, closed::Distribution, good_fit::Fit
         ("pore: closed result (write_vtk)", () -> write_vtk(closed_pore_result, files.unused), NUL, "result"),
         ("pore_summary_key(0)", () -> pore_summary_key(0), OOR, "i = 0"),
         ("pore_summary_unit(count + 1)", () -> pore_summary_unit(pore_summary_count() + 1), OOR, "i = $(pore_summary_count() + 1)"),
+        # More options and arguments: negative, NaN, Inf, a directory, a closed result.
+        ("pore: merge_distance < 0", () -> PoreOptions(merge_distance = -0.1), OOR, "merge_distance = -0.1"),
+        ("pore: interior_fraction < 0", () -> PoreOptions(interior_fraction = -0.1), OOR, "interior_fraction"),
+        ("pore: core_band < 0", () -> PoreOptions(core_band = -1), OOR, "core_band"),
+        ("pore: tau_nx = 1.5", () -> PoreOptions(tau_nx = 1.5), OOR, "tau_nx"),
+        ("pore: tau_ny = -1", () -> PoreOptions(tau_ny = -1), OOR, "tau_ny"),
+        ("pore: max_iterations = -1", () -> PoreOptions(max_iterations = -1), OOR, "max_iterations"),
+        ("pore: margin = NaN", () -> PoreOptions(margin = NaN), INV, "margin"),
+        ("pore: tolerance = Inf", () -> PoreOptions(tolerance = Inf), INV, "tolerance"),
+        ("pore: tau_nx = 0 but tau_ny = 2", () -> permeability(pore_bed; options = (tau_nx = 0, tau_ny = 2)), OOR, "tau_nx"),
+        ("pore: write_vtk onto a directory", () -> write_vtk(pore_result, files.dir), IO_, files.dir),
+        ("pore: closed options (get, tolerance)", () -> closed_pore_options()["tolerance"], NUL, "options"),
     ]
+    more_psd_fit_closure = [
+        # More distributions: +-Inf, extremes, out-of-range enums, a closed distribution.
+        ("d_mean = Inf", () -> gaussian(Inf, SIGMA), INV, "d_mean"),
+        ("sigma = -Inf", () -> gaussian(D_MEAN, -Inf), INV, "sigma"),
+        ("n_particles > 10^12", () -> gaussian(D_MEAN, SIGMA; n_particles = 10^13), OOR, "n_particles"),
+        ("n_particles beyond Int64", () -> gaussian(D_MEAN, SIGMA; n_particles = big(2)^70), OOR, "n_particles"),
+        ("rounding = -1", () -> gaussian(D_MEAN, SIGMA; rounding = -1), OOR, "rounding"),
+        ("n_fractions = 0 (lognormal)", () -> lognormal(D_MEAN, SIGMA; n_fractions = 0), OOR, "n_fractions"),
+        ("d_mean = -Inf (lognormal)", () -> lognormal(-Inf, SIGMA), INV, "d_mean"),
+        ("bins: diameter Inf", () -> from_bins([1e-3, Inf], [1, 1]), INV, "diameters[1]"),
+        ("bins: diameter < 0", () -> from_bins([-1e-3], [1]), OOR, "diameters[0]"),
+        ("cumulative: diameter Inf", () -> from_cumulative([1e-3, Inf], [0.0, 1.0]), INV, "diameters[1]"),
+        ("cumulative: fraction < 0", () -> from_cumulative([1e-3, 2e-3], [-0.1, 1.0]), OOR, "cumulative[0]"),
+        ("cumulative: basis = -1", () -> from_cumulative(d3, [0.0, 0.5, 1.0]; basis = -1), OOR, "basis"),
+        ("porosity = -Inf", () -> direct_properties(good, -Inf), INV, "porosity"),
+        ("direct_property_key(-1)", () -> direct_property_key(-1), OOR, "i = -1"),
+        ("status_name(12345): unknown, no error", () -> PoreBed.status_name(12345), nothing, "PB_UNKNOWN_STATUS"),
+        ("status_string(-7): unknown, no error", () -> PoreBed.status_string(-7), nothing, "unknown status code"),
+        # More fits: models out of range, x at x_base, NaN and Inf, a closed fit everywhere.
+        ("fit_statistics: model = 7", () -> fit_statistics(good_fit, 7), OOR, "model"),
+        ("fit_statistics: model beyond Int32", () -> fit_statistics(good_fit, 2^40), OOR, "model"),
+        ("fit_residuals: model = -1", () -> fit_residuals(good_fit, -1), OOR, "model"),
+        ("fit_residuals: model = 8", () -> fit_residuals(good_fit, 8), OOR, "model"),
+        ("model_stderrs: model = 7", () -> model_stderrs(good_fit, 7), OOR, "model"),
+        ("fit_sensitivity: x = x_base", () -> fit_sensitivity(good_fit, 2.0, [2.0]), OOR, "x[0]"),
+        ("fit_sensitivity: x_base = NaN", () -> fit_sensitivity(good_fit, NaN, [2.0]), INV, "x_base"),
+        ("fit_sensitivity: x = Inf", () -> fit_sensitivity(good_fit, 2.0, [Inf]), INV, "x[0]"),
+        ("fit_sensitivity: model = 8", () -> fit_sensitivity(good_fit, 2.0, [3.0]; model = 8), OOR, "model"),
+        ("fit_eval: model = 9", () -> fit_eval(good_fit, [1.0]; model = 9), OOR, "model"),
+        ("fit: weight NaN", () -> fit_models(x3, y3; weights = [1.0, NaN, 1.0]), INV, "weights[1]"),
+        ("fit: weight 0", () -> fit_models(x3, y3; weights = [1.0, 0.0, 1.0]), OOR, "weights[1]"),
+        ("fit: y Inf", () -> fit_models(x3, [1.0, Inf, 2.0]), INV, "y[1]"),
+        ("fit: model_mask = -1", () -> fit_models(x3, y3; model_mask = -1), OOR, "model_mask"),
+        ("closed fit: fit_statistics", () -> fit_statistics(closed_fit), NUL, "fit"),
+        ("closed fit: fit_residuals", () -> fit_residuals(closed_fit), NUL, "fit"),
+        ("closed fit: fit_sensitivity", () -> fit_sensitivity(closed_fit, 2.0, [3.0]), NUL, "fit"),
+        ("closed fit: model_stderrs", () -> model_stderrs(closed_fit), NUL, "fit"),
+        ("closed fit: model_note", () -> model_note(closed_fit), NUL, "fit"),
+        ("closed fit: model_info", () -> model_info(closed_fit), NUL, "fit"),
+        ("model_eval: x = NaN", () -> model_eval(PB_MODEL_M1, [1.0, 2.0], [NaN]), INV, "x[0]"),
+        ("model_eval: model = 7", () -> model_eval(7, [1.0, 2.0], [1.0]), OOR, "model"),
+        ("sensitivity: y_base = 0", () -> sensitivity(0.5, 0.0, [0.6], [1.1]), OOR, "y_base"),
+        ("sensitivity: x = NaN", () -> sensitivity(0.5, 1.0, [NaN], [1.1]), INV, "x[0]"),
+        # More closures: negative, zero, NaN, Inf.
+        ("closure: law = -1", () -> closure_coefficients(-1, PHI, D_MEAN), OOR, "law = -1"),
+        ("closure: porosity = 0", () -> closure_coefficients(PB_LAW_ERGUN, 0.0, D_MEAN), OOR, "porosity = 0"),
+        ("closure: d32 = Inf (Kozeny-Carman)", () -> closure_coefficients(PB_LAW_KOZENY_CARMAN, PHI, Inf), INV, "d32"),
+        ("kozeny_carman: porosity = NaN", () -> kozeny_carman(NaN, 988.0), INV, "porosity"),
+        ("kozeny_carman: s0_carman = Inf", () -> kozeny_carman(PHI, Inf), INV, "s0_carman"),
+        ("pressure_gradient: rho = 0", () -> pressure_gradient(2e7, 2400.0, 1e-3, 0.0, 0.01), OOR, "rho"),
+        ("pressure_gradient: B < 0", () -> pressure_gradient(2e7, -1.0, 1e-3, 998.2, 0.01), OOR, "B = -1"),
+        ("openfoam: A = Inf", () -> openfoam_entry(Inf, 2400.0), INV, "A"),
+        ("openfoam: empty cell_zone", () -> openfoam_entry(2e7, 2400.0; cell_zone = ""), INV, "cell_zone"),
+        ("closure(d): velocity = NaN", () -> closure(good, PB_LAW_ERGUN, PHI; velocity = NaN), INV, "velocity"),
+        ("closure(d): rho = Inf", () -> closure(good, PB_LAW_ERGUN, PHI; rho = Inf), INV, "rho"),
+        ("closure_runtime: d_mean = NaN", () -> closure_runtime(PB_LAW_ERGUN, NaN, SIGMA, PHI), INV, "d_mean"),
+        ("closure_runtime: mu = Inf", () -> closure_runtime(PB_LAW_ERGUN, D_MEAN, SIGMA, PHI; mu = Inf), INV, "mu"),
+        ("tortuosity: porosity = -Inf", () -> tortuosity("weissberg", -Inf), INV, "porosity"),
+        ("tortuosity: empty key", () -> tortuosity("", 0.4), INV, "key"),
+        ("tortuosity: parameter = NaN", () -> tortuosity("archie", 0.4, NaN), INV, "parameter"),
+    ]
+    more_bed_rem = [
+        # More beds: NaN, Inf, zero; files that are a directory or not a bed; a closed bed.
+        ("bed: lx = NaN", () -> Bed(NaN, 1, 1), INV, "lx = NaN"),
+        ("bed: lz = -Inf", () -> Bed(1, 1, -Inf), INV, "lz"),
+        ("bed: radius = Inf", () -> bed_from_arrays(TWO_CENTERS, [0.2, Inf], (1, 1, 1)), INV, "sphere 1: radius"),
+        ("bed: radius < 0", () -> bed_from_arrays(TWO_CENTERS, [-0.2, 0.2], (1, 1, 1)), OOR, "sphere 0: radius"),
+        ("bed: centre Inf", () -> bed_from_arrays([0.25 0.55; 0.25 0.25; Inf 0.25], TWO_RADII, (1, 1, 1)), INV, "sphere 0: coordinate z"),
+        ("bed: box lz = NaN (arrays)", () -> bed_from_arrays(TWO_CENTERS, TWO_RADII, (1, 1, NaN)), INV, "lz"),
+        ("bed: porosity = 0 (distribution)", () -> bed_from_distribution(good, 0.0), OOR, "porosity"),
+        ("csv: read a directory", () -> read_bed_csv(files.dir), IO_, files.dir),
+        ("csv: read a file that is not a bed", () -> read_bed_csv(files.junk), PARSE, "$(files.junk):1"),
+        ("csv: write onto a directory", () -> write_csv(good_bed, files.dir), IO_, files.dir),
+        ("vtk: write onto a directory", () -> write_vtk(good_bed, files.dir), IO_, files.dir),
+        ("vtk: empty path", () -> write_vtk(good_bed, ""), INV, "path is empty"),
+        ("histogram: edge Inf", () -> diameter_histogram(good_bed, [0.1, Inf]), INV, "edges[1]"),
+        ("properties: samples = 10^9 + 1", () -> properties(good_bed; samples = 10^9 + 1), OOR, "samples"),
+        ("closed bed: diameter_histogram", () -> diameter_histogram(closed_bed, [0.1, 0.5]), NUL, "bed"),
+        ("closed bed: write_vtk", () -> write_vtk(closed_bed, files.unused), NUL, "bed"),
+        ("rem: damping < 0", () -> RemOptions(damping = -0.1), OOR, "damping"),
+        ("rem: threads = -1", () -> RemOptions(threads = -1), OOR, "threads"),
+        ("rem: density = Inf", () -> RemOptions(density = Inf), INV, "density"),
+        ("rem: porosity = -Inf", () -> generate!(good_bed, -Inf), INV, "porosity"),
+        ("rem: porosity = 0", () -> generate!(good_bed, 0.0), OOR, "porosity = 0"),
+        ("rem: closed options (get)", () -> closed_options()["seed"], NUL, "options"),
+        ("rem_report_key(0)", () -> rem_report_key(0), OOR, "i = 0"),
+        ("bed_property_key(-1)", () -> bed_property_key(-1), OOR, "i = -1"),
+    ]
+    more_ptm = [
+        # More grids and options: zero, negative, Inf, a directory, a closed result.
+        ("ptm: ny = 0", () -> tortuosity(ptm_bed; nx = 2, ny = 0), OOR, "ny = 0"),
+        ("ptm: nx = -1", () -> tortuosity(ptm_bed; nx = -1, ny = 2), OOR, "nx = -1"),
+        ("ptm: end_rule = 2", () -> PtmOptions(end_rule = 2), OOR, "end_rule"),
+        ("ptm: vertical_start = -1", () -> PtmOptions(vertical_start = -1), OOR, "vertical_start"),
+        ("ptm: close_distance = Inf", () -> PtmOptions(close_distance = Inf), INV, "close_distance"),
+        ("ptm: margin < 0", () -> PtmOptions(margin = -1e-3), OOR, "margin"),
+        ("ptm: start_candidates = 2", () -> PtmOptions(start_candidates = 2), OOR, "start_candidates"),
+        ("ptm: variant \"s0\" (case-sensitive)", () -> set_variant!(PtmOptions(), "s0"), INV, "variant"),
+        ("ptm: map csv onto a directory", () -> write_map_csv(ptm_result, files.dir), IO_, files.dir),
+        ("ptm: paths vtk empty path", () -> write_paths_vtk(ptm_result, ""), INV, "path"),
+        ("ptm: closed result (heat map)", () -> write_heatmap_svg(closed_result, files.unused), NUL, "result"),
+        ("ptm: closed result (paths vtk)", () -> write_paths_vtk(closed_result, files.unused), NUL, "result"),
+        ("ptm_summary_key(-1)", () -> ptm_summary_key(-1), OOR, "i = -1"),
+    ]
+    # The memory limit: out of range, and requests refused before they allocate, at 1 MiB (each
+    # call restores the default at once) and with the default limit (refused at once).
+    RES = "PB_ERR_RESOURCE_LIMIT"
+    limits = [
+        ("memory limit = -1", () -> PoreBed.set_memory_limit(-1), OOR, "bytes = -1 "),
+        ("memory limit = 1", () -> PoreBed.set_memory_limit(1), OOR, "bytes = 1 "),
+        ("memory limit = 1 MiB - 1", () -> PoreBed.set_memory_limit(2^20 - 1), OOR, "bytes = 1048575"),
+        ("memory limit = 2^50 + 1", () -> PoreBed.set_memory_limit(2^50 + 1), OOR, "bytes = 1125899906842625"),
+        ("memory limit = typemin(Int64)", () -> PoreBed.set_memory_limit(typemin(Int64)), OOR, "bytes"),
+        ("memory limit beyond Int64", () -> PoreBed.set_memory_limit(big(2)^63), OOR, "bytes"),
+        ("a 10^9-sphere Gaussian bed at 1 MiB", () -> at_memory_limit(huge_gaussian_bed), RES, "memory limit"),
+        ("a 10^5-sphere bed from arrays at 1 MiB", () -> at_memory_limit(() -> bed_from_arrays(fill(0.5, 3, 100_000), fill(1e-3, 100_000), (1, 1, 1))), RES, "memory limit"),
+        ("a fit of 10^4 points at 1 MiB", () -> at_memory_limit(() -> fit_models(collect(range(0.0, 1.0; length = 10_000)), collect(range(1.0, 2.0; length = 10_000)))), RES, "memory limit"),
+        ("a 10^5 × 10^5 tortuosity grid at 1 MiB", () -> at_memory_limit(() -> tortuosity(ptm_bed; nx = 100_000, ny = 100_000)), RES, "nx * ny"),
+        ("a 300 × 300 tortuosity grid at 1 MiB", () -> at_memory_limit(() -> tortuosity(ptm_bed; nx = 300, ny = 300)), RES, "memory limit"),
+        ("a pore network at 1 MiB", () -> at_memory_limit(() -> permeability(pore_bed; options = PORE_OPTIONS)), RES, "memory limit"),
+        ("a 10^9-sphere Gaussian bed, default limit, refused fast", () -> refused_fast(huge_gaussian_bed), RES, "spheres"),
+        ("a 10^5 × 10^5 tortuosity grid, default limit, refused fast", () -> refused_fast(() -> tortuosity(ptm_bed; nx = 100_000, ny = 100_000)), RES, "nx * ny"),
+    ]
+    # Destroyed handles (see with_dead). Not here: tortuosity and permeability given destroyed
+    # options, because they first copy the options into a new handle of the same type, which may
+    # well be made at the freed address (then the old pointer is live again, the one case the
+    # registry cannot see).
+    DEAD = "PB_ERR_INVALID_HANDLE"
+    new_fit() = fit_models([1.0, 2.0, 3.0, 4.0], [1.0, 2.5, 2.0, 4.5])
+    new_ptm_result() = tortuosity(ptm_bed; nx = 2, ny = 2)
+    new_pore_result() = permeability(pore_bed; options = (tau_nx = 1, tau_ny = 1))
+    destroyed = [
+        ("destroyed psd: info", () -> with_dead(info, paper), DEAD, "psd is not a live pb_psd"),
+        ("destroyed psd: nbins", () -> with_dead(nbins, paper), DEAD, "psd is not a live pb_psd"),
+        ("destroyed psd: moments", () -> with_dead(moments, paper), DEAD, "psd is not a live pb_psd"),
+        ("destroyed psd: diameters", () -> with_dead(diameters, paper), DEAD, "psd is not a live pb_psd"),
+        ("destroyed psd: counts", () -> with_dead(counts, paper), DEAD, "psd is not a live pb_psd"),
+        ("destroyed psd: direct_properties", () -> with_dead(d -> direct_properties(d, PHI), paper), DEAD, "psd is not a live pb_psd"),
+        ("destroyed psd: closure", () -> with_dead(d -> closure(d, PB_LAW_ERGUN, PHI), paper), DEAD, "psd is not a live pb_psd"),
+        ("destroyed psd: bed_from_distribution", () -> with_dead(d -> bed_from_distribution(d, PHI), paper), DEAD, "psd is not a live pb_psd"),
+        ("destroyed psd: closed again (no-op)", () -> with_dead(close, paper), nothing, nothing),
+        ("destroyed fit: best_model", () -> with_dead(best_model, new_fit), DEAD, "fit is not a live pb_fit"),
+        ("destroyed fit: model_info", () -> with_dead(f -> model_info(f, PB_MODEL_M2), new_fit), DEAD, "fit is not a live pb_fit"),
+        ("destroyed fit: model_note", () -> with_dead(f -> model_note(f, PB_MODEL_M2), new_fit), DEAD, "fit is not a live pb_fit"),
+        ("destroyed fit: model_params", () -> with_dead(f -> model_params(f, PB_MODEL_M2), new_fit), DEAD, "fit is not a live pb_fit"),
+        ("destroyed fit: model_stderrs", () -> with_dead(f -> model_stderrs(f, PB_MODEL_M2), new_fit), DEAD, "fit is not a live pb_fit"),
+        ("destroyed fit: fit_statistics", () -> with_dead(f -> fit_statistics(f, PB_MODEL_M2), new_fit), DEAD, "fit is not a live pb_fit"),
+        ("destroyed fit: fit_residuals", () -> with_dead(f -> fit_residuals(f, PB_MODEL_M2), new_fit), DEAD, "fit is not a live pb_fit"),
+        ("destroyed fit: fit_eval", () -> with_dead(f -> fit_eval(f, [1.5]), new_fit), DEAD, "fit is not a live pb_fit"),
+        ("destroyed fit: fit_sensitivity", () -> with_dead(f -> fit_sensitivity(f, 2.0, [3.0]), new_fit), DEAD, "fit is not a live pb_fit"),
+        ("destroyed fit: closed again (no-op)", () -> with_dead(close, new_fit), nothing, nothing),
+        ("destroyed bed: info", () -> with_dead(info, two_sphere_bed), DEAD, "bed is not a live pb_bed"),
+        ("destroyed bed: nspheres", () -> with_dead(nspheres, two_sphere_bed), DEAD, "bed is not a live pb_bed"),
+        ("destroyed bed: centers", () -> with_dead(centers, two_sphere_bed), DEAD, "bed is not a live pb_bed"),
+        ("destroyed bed: radii", () -> with_dead(radii, two_sphere_bed), DEAD, "bed is not a live pb_bed"),
+        ("destroyed bed: properties", () -> with_dead(properties, two_sphere_bed), DEAD, "bed is not a live pb_bed"),
+        ("destroyed bed: diameter_histogram", () -> with_dead(b -> diameter_histogram(b, [0.1, 0.5]), two_sphere_bed), DEAD, "bed is not a live pb_bed"),
+        ("destroyed bed: write_csv", () -> with_dead(b -> write_csv(b, files.unused), two_sphere_bed), DEAD, "bed is not a live pb_bed"),
+        ("destroyed bed: write_vtk", () -> with_dead(b -> write_vtk(b, files.unused), two_sphere_bed), DEAD, "bed is not a live pb_bed"),
+        ("destroyed bed: generate!", () -> with_dead(b -> generate!(b, BED_PHI), two_sphere_bed), DEAD, "bed is not a live pb_bed"),
+        ("destroyed bed: tortuosity", () -> with_dead(b -> tortuosity(b; nx = 2, ny = 2), two_sphere_bed), DEAD, "bed is not a live pb_bed"),
+        ("destroyed bed: permeability", () -> with_dead(permeability, two_sphere_bed), DEAD, "bed is not a live pb_bed"),
+        ("destroyed bed: closed again (no-op)", () -> with_dead(close, two_sphere_bed), nothing, nothing),
+        ("destroyed REM options: get", () -> with_dead(o -> o["seed"], RemOptions), DEAD, "options is not a live pb_rem_options"),
+        ("destroyed REM options: set", () -> with_dead(o -> (o["seed"] = 2), RemOptions), DEAD, "options is not a live pb_rem_options"),
+        ("destroyed REM options: generate! on a live bed", () -> with_dead(o -> generate!(good_bed, BED_PHI; options = o), RemOptions), DEAD, "options is not a live pb_rem_options"),
+        ("destroyed REM options: closed again (no-op)", () -> with_dead(close, RemOptions), nothing, nothing),
+        ("destroyed PTM options: get", () -> with_dead(o -> o["margin"], PtmOptions), DEAD, "options is not a live pb_ptm_options"),
+        ("destroyed PTM options: set", () -> with_dead(o -> (o["margin"] = 0.0), PtmOptions), DEAD, "options is not a live pb_ptm_options"),
+        ("destroyed PTM options: set_variant!", () -> with_dead(o -> set_variant!(o, "S2"), PtmOptions), DEAD, "options is not a live pb_ptm_options"),
+        ("destroyed PTM options: variant", () -> with_dead(variant, PtmOptions), DEAD, "options"),
+        ("destroyed PTM options: closed again (no-op)", () -> with_dead(close, PtmOptions), nothing, nothing),
+        ("destroyed PTM result: info", () -> with_dead(info, new_ptm_result), DEAD, "result is not a live pb_ptm_result"),
+        ("destroyed PTM result: paths", () -> with_dead(paths, new_ptm_result), DEAD, "result is not a live pb_ptm_result"),
+        ("destroyed PTM result: polyline", () -> with_dead(r -> polyline(r, 1, 1), new_ptm_result), DEAD, "result is not a live pb_ptm_result"),
+        ("destroyed PTM result: write_map_csv", () -> with_dead(r -> write_map_csv(r, files.unused), new_ptm_result), DEAD, "result is not a live pb_ptm_result"),
+        ("destroyed PTM result: write_heatmap_svg", () -> with_dead(r -> write_heatmap_svg(r, files.unused), new_ptm_result), DEAD, "result is not a live pb_ptm_result"),
+        ("destroyed PTM result: write_paths_vtk", () -> with_dead(r -> write_paths_vtk(r, files.unused), new_ptm_result), DEAD, "result is not a live pb_ptm_result"),
+        ("destroyed PTM result: closed again (no-op)", () -> with_dead(close, new_ptm_result), nothing, nothing),
+        ("destroyed pore options: get", () -> with_dead(o -> o["tau_nx"], PoreOptions), DEAD, "options is not a live pb_pore_options"),
+        ("destroyed pore options: set", () -> with_dead(o -> (o["tau_nx"] = 2), PoreOptions), DEAD, "options is not a live pb_pore_options"),
+        ("destroyed pore options: closed again (no-op)", () -> with_dead(close, PoreOptions), nothing, nothing),
+        ("destroyed pore result: info", () -> with_dead(info, new_pore_result), DEAD, "result is not a live pb_pore_result"),
+        ("destroyed pore result: pores", () -> with_dead(pores, new_pore_result), DEAD, "result is not a live pb_pore_result"),
+        ("destroyed pore result: throats", () -> with_dead(throats, new_pore_result), DEAD, "result is not a live pb_pore_result"),
+        ("destroyed pore result: write_vtk", () -> with_dead(r -> write_vtk(r, files.unused), new_pore_result), DEAD, "result is not a live pb_pore_result"),
+        ("destroyed pore result: closed again (no-op)", () -> with_dead(close, new_pore_result), nothing, nothing),
+    ]
+    g = MATRIX_GROUPS
+    return vcat(tagged(g[1], psd_fit_closure), tagged(g[1], more_psd_fit_closure),
+                tagged(g[2], bed_rem), tagged(g[2], more_bed_rem), tagged(g[3], ptm),
+                tagged(g[3], more_ptm), tagged(g[4], pore), tagged(g[5], limits),
+                tagged(g[6], destroyed))
 end
 
 function run_bad_input_matrix()
@@ -408,31 +689,53 @@ function run_bad_input_matrix()
     pore_pressure = copy(pores(pore_result).pressure)
     closed_pore_result = permeability(pore_bed; options = (tau_nx = 1, tau_ny = 1))
     close(closed_pore_result)
+    # Options with a value that is not the default, and the memory limit: no row may change them.
+    good_rem = RemOptions(seed = 7)
+    good_ptm = PtmOptions(margin = 1e-4)
+    good_pore = PoreOptions(tau_nx = 3)
+    limit = PoreBed.memory_limit()
     dir = mktempdir()
     files = (malformed = joinpath(dir, "malformed.csv"), missing = joinpath(dir, "none.csv"),
-             unused = joinpath(dir, "unused.csv"))
+             unused = joinpath(dir, "unused.csv"), junk = joinpath(dir, "junk.bin"), dir = dir)
     write(files.malformed, "x,y,z,r\n0,0,0,1\n0,0,oops,1\n")
+    write(files.junk, UInt8.(repeat(0:255, 4)))   # binary, not a bed
     cases = bad_input_cases(good, closed, good_fit, closed_fit, good_bed, closed_bed, ptm_bed,
                             ptm_result, closed_result, pore_bed, pore_result, closed_pore_result, files)
     crashes = 0
+    per_group = Dict{String,Int}()
     set_log_callback(record_log; min_level = PB_LOG_ERROR)
     try
-        for (case, call, status, needle) in cases
+        for (group, case, call, status, needle) in cases
+            per_group[group] = get(per_group, group, 0) + 1
             @testset "$case" begin
                 empty!(LOGGED)
-                err = thrown(call)
-                if !(err isa PoreBedError)
-                    crashes += 1
-                    @error "bad input \"$case\" did not throw a PoreBedError" err
-                end
-                @test err isa PoreBedError
-                if err isa PoreBedError
-                    @test err.name == status
-                    @test err.status == getfield(PoreBed, Symbol(status))
-                    @test occursin(needle, err.message)
-                    if startswith(err.message, "pb_")            # failed in the C library
-                        @test PoreBed.last_error() == err.message
-                        @test (PB_LOG_ERROR, err.message) in LOGGED
+                if status === nothing
+                    # An invalid input with a documented result: no exception, nothing logged.
+                    ok, value = returned(call)
+                    if !ok
+                        crashes += 1
+                        @error "bad input \"$case\" threw instead of returning $(repr(needle))" value
+                    end
+                    @test ok
+                    if ok
+                        @test isequal(value, needle)
+                    end
+                    @test isempty(LOGGED)
+                else
+                    err = thrown(call)
+                    if !(err isa PoreBedError)
+                        crashes += 1
+                        @error "bad input \"$case\" did not throw a PoreBedError" err
+                    end
+                    @test err isa PoreBedError
+                    if err isa PoreBedError
+                        @test err.name == status
+                        @test err.status == getfield(PoreBed, Symbol(status))
+                        @test occursin(needle, err.message)
+                        if startswith(err.message, "pb_")            # failed in the C library
+                            @test PoreBed.last_error() == err.message
+                            @test (PB_LOG_ERROR, err.message) in LOGGED
+                        end
                     end
                 end
                 # The distribution and the fit made before still work.
@@ -447,13 +750,19 @@ function run_bad_input_matrix()
                 # And the permeability result and its bed.
                 @test pores(pore_result).pressure == pore_pressure
                 @test isopen(pore_bed) && pore_bed.readers == 0
+                # And the options, and the memory limit (a row that lowers it restores it).
+                @test good_rem["seed"] == 7 && good_ptm["margin"] == 1e-4 && good_pore["tau_nx"] == 3
+                @test PoreBed.memory_limit() == limit
             end
         end
     finally
         set_log_callback(nothing)
+        PoreBed.set_memory_limit(0)
+        foreach(close, (good_rem, good_ptm, good_pore))
         rm(dir; recursive = true, force = true)
     end
-    println("julia bad-input matrix: $(length(cases)) cases, $crashes crashes")
+    groups = join(["$(get(per_group, group, 0)) $(group)" for group in MATRIX_GROUPS], ", ")
+    println("julia bad-input matrix: $(length(cases)) cases ($(groups)), $(crashes) crashes")
     return crashes
 end
 

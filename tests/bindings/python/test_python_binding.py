@@ -10,6 +10,7 @@ import math
 import os
 import pathlib
 import pickle
+import subprocess
 import sys
 import tempfile
 import threading
@@ -2100,9 +2101,11 @@ def _read_only_buffer():
 # (label, call, expected): expected is ("Error", status_name, substring) for a porebed.Error
 # raised by the package, ("status", status_name, substring) for a low-level call returning that
 # status with the substring in pb_last_error(), ("None", None, substring) for a low-level string
-# function returning None with the substring in pb_last_error(), or (exception type, None,
-# substring) for a Python exception raised before C is called.
-ERR, STATUS = "Error", "status"
+# function returning None with the substring in pb_last_error(), ("value", value, None) for a
+# call whose invalid input gives a documented value without a message (a key getter's NULL for
+# an index out of range, "PB_UNKNOWN_STATUS", a destroy function's no-op), or (exception type,
+# None, substring) for a Python exception raised before C is called.
+ERR, STATUS, VALUE = "Error", "status", "value"
 OOR, INV, NUL, SMALL = ("PB_ERR_OUT_OF_RANGE", "PB_ERR_INVALID_ARGUMENT", "PB_ERR_NULL_POINTER",
                         "PB_ERR_BUFFER_TOO_SMALL")
 BAD_INPUTS = [
@@ -2344,6 +2347,272 @@ BAD_INPUTS = [
      (STATUS, NUL, "key")),
     ("tortuosity correlation index -1, low level",
      lambda: capi.pb_tortuosity_correlation_range(-1), (STATUS, OOR, "index")),
+    # -- more distribution arguments: negative, zero, NaN, +-inf, out of range, wrong types
+    ("n_particles < 0", lambda: G(D_MEAN, SIGMA, 101, -1), (ERR, OOR, "n_particles")),
+    ("rounding beyond int32", lambda: G(D_MEAN, SIGMA, 101, 10000, 2 ** 40), (ERR, OOR, "rounding")),
+    ("flags = -1", lambda: G(D_MEAN, SIGMA, flags=-1), (ERR, OOR, "flags")),
+    ("sigma = -inf", lambda: G(D_MEAN, -INF), (ERR, INV, "sigma")),
+    ("d_mean = inf", lambda: G(INF, SIGMA), (ERR, INV, "d_mean")),
+    ("d_mean None", lambda: G(None, SIGMA), (TypeError, None, "d_mean")),
+    ("log-normal d_mean = 0", lambda: porebed.Distribution.lognormal(0.0, SIGMA),
+     (ERR, OOR, "d_mean")),
+    ("log-normal d_mean NaN", lambda: porebed.Distribution.lognormal(NAN, SIGMA),
+     (ERR, INV, "d_mean")),
+    ("log-normal sigma inf", lambda: porebed.Distribution.lognormal(D_MEAN, INF),
+     (ERR, INV, "sigma")),
+    ("log-normal n_fractions = 0", lambda: porebed.Distribution.lognormal(D_MEAN, SIGMA, 0),
+     (ERR, OOR, "n_fractions")),
+    ("log-normal n_fractions = 10^6 + 1",
+     lambda: porebed.Distribution.lognormal(D_MEAN, SIGMA, 1000001), (ERR, OOR, "n_fractions")),
+    ("log-normal n_particles = 0", lambda: porebed.Distribution.lognormal(D_MEAN, SIGMA, 101, 0),
+     (ERR, OOR, "n_particles")),
+    ("log-normal n_particles > 10^12",
+     lambda: porebed.Distribution.lognormal(D_MEAN, SIGMA, 101, 10 ** 13), (ERR, OOR, "n_particles")),
+    ("from_bins infinite count", lambda: B([1e-3], [INF]), (ERR, INV, "counts[0]")),
+    ("from_bins NaN diameter", lambda: B([NAN], [1.0]), (ERR, INV, "diameters[0]")),
+    ("from_bins negative diameter", lambda: B([-1e-3], [1.0]), (ERR, OOR, "diameters[0]")),
+    ("from_bins 2-D counts", lambda: B([1e-3, 2e-3], [[1, 1]]), (ERR, INV, "counts")),
+    ("from_bins None (numpy's [nan])", lambda: B(None, [1.0]), (ERR, INV, "diameters[0] = NaN")),
+    ("cumulative infinite diameter", lambda: C([1e-3, INF], [0, 1]), (ERR, INV, "diameters[1]")),
+    ("cumulative zero diameter", lambda: C([0.0, 2e-3], [0, 1]), (ERR, OOR, "diameters[0]")),
+    ("cumulative negative fraction", lambda: C([1e-3, 2e-3], [-0.1, 1]),
+     (ERR, OOR, "cumulative[0]")),
+    ("cumulative n_particles > 10^12", lambda: C([1e-3, 2e-3], [0, 1], n_particles=10 ** 13),
+     (ERR, OOR, "n_particles")),
+    ("cumulative basis beyond int32", lambda: C([1e-3, 2e-3], [0, 1], basis=2 ** 40),
+     (ERR, OOR, "basis")),
+    ("cumulative 2-D diameters", lambda: C([[1e-3, 2e-3]], [0, 1]), (ERR, INV, "diameters")),
+    # -- a closed distribution: every property and method
+    ("n_requested of a closed distribution", lambda: _closed().n_requested, (ERR, NUL, "psd")),
+    ("total_count of a closed distribution", lambda: _closed().total_count, (ERR, NUL, "psd")),
+    ("direct_properties method of a closed distribution",
+     lambda: _closed().direct_properties(POROSITY), (ERR, NUL, "psd")),
+    ("a closed distribution says so", lambda: _closed().moments(), (ERR, NUL, "was closed")),
+    ("closure_for_distribution of a non-distribution",
+     lambda: porebed.closure_for_distribution("psd", 0, 0.4, mu=1e-3, rho=998, velocity=0.01),
+     (TypeError, None, "distribution")),
+    ("low-level get_diameters(None)", lambda: capi.pb_psd_get_diameters(None, np.zeros(3)),
+     (STATUS, NUL, "psd")),
+    ("low-level direct_property_key(-1)", lambda: capi.pb_direct_property_key(-1),
+     (VALUE, None, None)),
+    ("low-level direct_property_key(count)",
+     lambda: capi.pb_direct_property_key(porebed.PB_DIRECT_COUNT), (VALUE, None, None)),
+    ("low-level direct_property_unit(-1)", lambda: capi.pb_direct_property_unit(-1),
+     (VALUE, None, None)),
+    ("low-level direct_property_unit(count)",
+     lambda: capi.pb_direct_property_unit(porebed.PB_DIRECT_COUNT), (VALUE, None, None)),
+    ("low-level direct_property_key beyond int32", lambda: capi.pb_direct_property_key(2 ** 40),
+     (OverflowError, None, "int32_t")),
+    ("status_name of a str", lambda: porebed.status_name("PB_OK"), (TypeError, None, "integer")),
+    ("status_name beyond int32", lambda: porebed.status_name(2 ** 40),
+     (VALUE, "PB_UNKNOWN_STATUS", None)),
+    ("status_string(-7)", lambda: porebed.status_string(-7), (VALUE, "unknown status code", None)),
+    # -- more fit arguments
+    ("fit_models NaN weights", lambda: porebed.fit_models(_FX, _FY, weights=np.full(12, NAN)),
+     (ERR, INV, "weights[0]")),
+    ("fit_models zero weight", lambda: porebed.fit_models(_FX, _FY, weights=np.zeros(12)),
+     (ERR, OOR, "weights[0]")),
+    ("fit_models 2-D x", lambda: porebed.fit_models([[1, 2, 3]], [[1, 2, 3]]), (ERR, INV, "x")),
+    ("fit_models x None (numpy's [nan])", lambda: porebed.fit_models(None, [1, 2, 3]),
+     (ERR, INV, "x has 1 values")),
+    ("fit_models models=()", lambda: porebed.fit_models(_FX, _FY, models=()),
+     (ERR, OOR, "model_mask")),
+    ("fit_models models=(0,)", lambda: porebed.fit_models(_FX, _FY, models=(0,)),
+     (ERR, OOR, "model")),
+    ("fit_models model_mask = -1", lambda: porebed.fit_models(_FX, _FY, model_mask=-1),
+     (ERR, OOR, "model_mask")),
+    ("fit_models model_mask beyond int32",
+     lambda: porebed.fit_models(_FX, _FY, model_mask=2 ** 40), (ERR, OOR, "model_mask")),
+    ("fit stderrs of model 7", lambda: _quadratic_fit().stderrs(7), (ERR, OOR, "model")),
+    ("fit stderrs of a model not requested", lambda: _quadratic_fit().stderrs(1),
+     (ERR, OOR, "not fitted")),
+    ("fit statistics of model -1", lambda: _quadratic_fit().statistics(-1), (ERR, OOR, "model")),
+    ("fit statistics of a model not requested", lambda: _quadratic_fit().statistics(3),
+     (ERR, OOR, "not fitted")),
+    ("fit residuals of model 8", lambda: _quadratic_fit().residuals(8), (ERR, OOR, "model")),
+    ("fit residuals of a model not requested", lambda: _quadratic_fit().residuals(4),
+     (ERR, OOR, "not fitted")),
+    ("fit model_info of model 9", lambda: _quadratic_fit().model_info(9), (ERR, OOR, "model")),
+    ("fit note of model -1", lambda: _quadratic_fit().note(-1), (ERR, OOR, "model")),
+    ("fit formula of model 7", lambda: _quadratic_fit().formula(7), (ERR, OOR, "model")),
+    ("fit eval at inf", lambda: _quadratic_fit().eval([1.0, INF]), (ERR, INV, "x[1]")),
+    ("fit eval of model 7", lambda: _quadratic_fit().eval([1.0], 7), (ERR, OOR, "model")),
+    ("fit eval model beyond int32", lambda: _quadratic_fit().eval([1.0], 2 ** 40),
+     (ERR, OOR, "model")),
+    ("fit eval at a str", lambda: _quadratic_fit().eval("x"), (ValueError, None, "convert")),
+    ("fit sensitivity at NaN", lambda: _quadratic_fit().sensitivity([NAN], 0.05),
+     (ERR, INV, "x[0]")),
+    ("fit sensitivity x_base inf", lambda: _quadratic_fit().sensitivity([0.5], INF),
+     (ERR, INV, "x_base")),
+    ("fit sensitivity of model 7", lambda: _quadratic_fit().sensitivity([0.5], 0.05, 7),
+     (ERR, OOR, "model")),
+    ("params of a closed fit", lambda: _closed_fit().params(), (ERR, NUL, "fit")),
+    ("stderrs of a closed fit", lambda: _closed_fit().stderrs(), (ERR, NUL, "fit")),
+    ("statistics of a closed fit", lambda: _closed_fit().statistics(), (ERR, NUL, "fit")),
+    ("residuals of a closed fit", lambda: _closed_fit().residuals(), (ERR, NUL, "fit")),
+    ("model_info of a closed fit", lambda: _closed_fit().model_info(2), (ERR, NUL, "fit")),
+    ("models of a closed fit", lambda: _closed_fit().models(), (ERR, NUL, "fit")),
+    ("formula of a closed fit", lambda: _closed_fit().formula(), (ERR, NUL, "fit")),
+    ("sensitivity of a closed fit", lambda: _closed_fit().sensitivity([0.5], 0.05),
+     (ERR, NUL, "fit")),
+    ("a closed fit says so", lambda: _closed_fit().params(2), (ERR, NUL, "was closed")),
+    ("model_eval M1 at NaN", lambda: porebed.model_eval(1, [1, 2], [0.5, NAN]),
+     (ERR, INV, "x[1]")),
+    ("model_eval infinite parameter", lambda: porebed.model_eval(2, [INF, 1, 1], [1.0]),
+     (ERR, INV, "params[0]")),
+    ("model_eval model 7", lambda: porebed.model_eval(7, [1, 2], [1.0]), (ERR, OOR, "model")),
+    ("model_eval M6 at x = 0", lambda: porebed.model_eval(6, [1, 2], [0.0]), (ERR, OOR, "x[0]")),
+    ("model_eval 2-D params", lambda: porebed.model_eval(1, [[1, 2]], [1.0]), (ERR, INV, "params")),
+    ("model_param_count(7)", lambda: porebed.model_param_count(7), (ERR, OOR, "model")),
+    ("model_param_count beyond int32", lambda: porebed.model_param_count(2 ** 40),
+     (ERR, OOR, "model")),
+    ("model_param_count of a str", lambda: porebed.model_param_count("1"),
+     (TypeError, None, "model")),
+    ("model_formula(0)", lambda: porebed.model_formula(0), (ERR, OOR, "model")),
+    ("low-level model_param_count(7)", lambda: capi.pb_model_param_count(7), (VALUE, 0, None)),
+    ("low-level model_formula(0)", lambda: capi.pb_model_formula(0), (VALUE, None, None)),
+    ("low-level fit_statistic_key(-1)", lambda: capi.pb_fit_statistic_key(-1), (VALUE, None, None)),
+    ("low-level fit_statistic_key(count)",
+     lambda: capi.pb_fit_statistic_key(porebed.PB_FIT_STAT_COUNT), (VALUE, None, None)),
+    ("low-level fit_stderrs(None)", lambda: capi.pb_fit_stderrs(None, 2, np.zeros(3)),
+     (STATUS, NUL, "fit")),
+    ("too-small buffer for pb_fit_stderrs",
+     lambda: _with_fit(lambda h: capi.pb_fit_stderrs(h, 2, np.zeros(2))), (STATUS, SMALL, "capacity")),
+    ("sensitivity x NaN", lambda: porebed.sensitivity([NAN], [1.0], 0.5, 1.0), (ERR, INV, "x[0]")),
+    ("sensitivity y inf", lambda: porebed.sensitivity([1.0], [INF], 0.5, 1.0), (ERR, INV, "y[0]")),
+    ("sensitivity x_base NaN", lambda: porebed.sensitivity([1.0], [1.0], NAN, 1.0),
+     (ERR, INV, "x_base")),
+    ("sensitivity y_base inf", lambda: porebed.sensitivity([1.0], [1.0], 0.5, INF),
+     (ERR, INV, "y_base")),
+    ("sensitivity 2-D x", lambda: porebed.sensitivity([[1.0]], [1.0], 0.5, 1.0), (ERR, INV, "x")),
+    # -- more closures
+    ("closure law -1", lambda: porebed.closure_coefficients(-1, 0.4, 6e-3), (ERR, OOR, "law")),
+    ("closure law beyond int32", lambda: porebed.closure_coefficients(2 ** 40, 0.4, 6e-3),
+     (ERR, OOR, "law")),
+    ("closure law a str", lambda: porebed.closure_coefficients("ergun", 0.4, 6e-3),
+     (TypeError, None, "law")),
+    ("closure porosity 0", lambda: porebed.closure_coefficients(0, 0.0, 6e-3),
+     (ERR, OOR, "porosity")),
+    ("closure porosity -inf", lambda: porebed.closure_coefficients(1, -INF, 6e-3),
+     (ERR, INV, "porosity")),
+    ("closure d32 NaN", lambda: porebed.closure_coefficients(3, 0.4, NAN), (ERR, INV, "d32")),
+    ("closure d32 inf", lambda: porebed.closure_coefficients(3, 0.4, INF), (ERR, INV, "d32")),
+    ("closure d32 < 0 (Macdonald)", lambda: porebed.closure_coefficients(1, 0.4, -6e-3),
+     (ERR, OOR, "d32")),
+    ("closure tau NaN (paper law)", lambda: porebed.closure_coefficients(4, 0.4, 6e-3, NAN),
+     (ERR, INV, "tau")),
+    ("kozeny_carman porosity NaN", lambda: porebed.kozeny_carman(NAN, 900.0), (ERR, INV, "porosity")),
+    ("kozeny_carman porosity 1", lambda: porebed.kozeny_carman(1.0, 900.0), (ERR, OOR, "porosity")),
+    ("kozeny_carman s0 inf", lambda: porebed.kozeny_carman(0.4, INF), (ERR, INV, "s0_carman")),
+    ("kozeny_carman s0 = 0", lambda: porebed.kozeny_carman(0.4, 0.0), (ERR, OOR, "s0_carman")),
+    ("kozeny_carman k0 NaN", lambda: porebed.kozeny_carman(0.4, 900.0, NAN), (ERR, INV, "k0")),
+    ("kozeny_carman k0 < 0", lambda: porebed.kozeny_carman(0.4, 900.0, -1.0), (ERR, OOR, "k0")),
+    ("kozeny_carman tau_factor inf", lambda: porebed.kozeny_carman(0.4, 900.0, 2.5, INF),
+     (ERR, INV, "tau_factor")),
+    ("pressure_gradient B < 0", lambda: porebed.pressure_gradient(1e7, -1.0, 1e-3, 998, 0.01),
+     (ERR, OOR, "B")),
+    ("pressure_gradient rho = 0", lambda: porebed.pressure_gradient(1e7, 1e3, 1e-3, 0.0, 0.01),
+     (ERR, OOR, "rho")),
+    ("pressure_gradient rho NaN", lambda: porebed.pressure_gradient(1e7, 1e3, 1e-3, NAN, 0.01),
+     (ERR, INV, "rho")),
+    ("pressure_gradient mu NaN", lambda: porebed.pressure_gradient(1e7, 1e3, NAN, 998, 0.01),
+     (ERR, INV, "mu")),
+    ("pressure_gradient A = 0", lambda: porebed.pressure_gradient(0.0, 1e3, 1e-3, 998, 0.01),
+     (ERR, OOR, "A")),
+    ("pressure_gradient A inf", lambda: porebed.pressure_gradient(INF, 1e3, 1e-3, 998, 0.01),
+     (ERR, INV, "A")),
+    ("pressure_gradient velocity -inf",
+     lambda: porebed.pressure_gradient(1e7, 1e3, 1e-3, 998, -INF), (ERR, INV, "velocity")),
+    ("openfoam_entry A NaN", lambda: porebed.openfoam_entry(NAN, 1e3, "a", "z"), (ERR, INV, "A")),
+    ("openfoam_entry B < 0", lambda: porebed.openfoam_entry(1e7, -1.0, "a", "z"), (ERR, OOR, "B")),
+    ("openfoam_entry cell zone not a str", lambda: porebed.openfoam_entry(1e7, 1e3, "a", None),
+     (TypeError, None, "cell_zone")),
+    ("openfoam_entry cell zone with a space",
+     lambda: porebed.openfoam_entry(1e7, 1e3, "a", "bed zone"), (ERR, INV, "cell_zone")),
+    ("openfoam_entry zone name with ;", lambda: porebed.openfoam_entry(1e7, 1e3, "a;b", "z"),
+     (ERR, INV, "zone_name")),
+    ("openfoam_entry zone name with {", lambda: porebed.openfoam_entry(1e7, 1e3, "a{", "z"),
+     (ERR, INV, "zone_name")),
+    ("openfoam_entry NUL in the cell zone", lambda: porebed.openfoam_entry(1e7, 1e3, "a", "z\0"),
+     (ERR, INV, "cell_zone")),
+    ("openfoam_entry NULL cell zone, low level",
+     lambda: capi.pb_closure_openfoam_entry(1e7, 1e3, "a", None, None), (STATUS, NUL, "cell_zone")),
+    ("closure_for_distribution law 9",
+     lambda: porebed.closure_for_distribution(paper_gaussian(), 9, 0.4, mu=1e-3, rho=998,
+                                              velocity=0.01), (ERR, OOR, "law")),
+    ("closure_for_distribution porosity NaN",
+     lambda: porebed.closure_for_distribution(paper_gaussian(), 0, NAN, mu=1e-3, rho=998,
+                                              velocity=0.01), (ERR, INV, "porosity")),
+    ("closure_for_distribution porosity 0",
+     lambda: porebed.closure_for_distribution(paper_gaussian(), 0, 0.0, mu=1e-3, rho=998,
+                                              velocity=0.01), (ERR, OOR, "porosity")),
+    ("closure_for_distribution mu = 0",
+     lambda: porebed.closure_for_distribution(paper_gaussian(), 0, 0.4, mu=0.0, rho=998,
+                                              velocity=0.01), (ERR, OOR, "mu")),
+    ("closure_for_distribution rho inf",
+     lambda: porebed.closure_for_distribution(paper_gaussian(), 0, 0.4, mu=1e-3, rho=INF,
+                                              velocity=0.01), (ERR, INV, "rho")),
+    ("closure_for_distribution velocity NaN",
+     lambda: porebed.closure_for_distribution(paper_gaussian(), 0, 0.4, mu=1e-3, rho=998,
+                                              velocity=NAN), (ERR, INV, "velocity")),
+    ("closure_for_distribution tau 0.5 (paper law)",
+     lambda: porebed.closure_for_distribution(paper_gaussian(), 4, 0.4, mu=1e-3, rho=998,
+                                              velocity=0.01, tau=0.5), (ERR, OOR, "tau")),
+    ("too-small buffer for pb_closure_for_distribution",
+     lambda: _with_handle(lambda h: capi.pb_closure_for_distribution(
+         h, 0, 0.4, 0.0, 1e-3, 998, 0.01, np.zeros(3))), (STATUS, SMALL, "capacity")),
+    ("closure_runtime law -1",
+     lambda: porebed.closure_runtime(-1, D_MEAN, SIGMA, 0.4, mu=1e-3, rho=998, velocity=0.01),
+     (ERR, OOR, "law")),
+    ("closure_runtime d_mean = 0",
+     lambda: porebed.closure_runtime(0, 0.0, SIGMA, 0.4, mu=1e-3, rho=998, velocity=0.01),
+     (ERR, OOR, "d_mean")),
+    ("closure_runtime d_mean NaN",
+     lambda: porebed.closure_runtime(0, NAN, SIGMA, 0.4, mu=1e-3, rho=998, velocity=0.01),
+     (ERR, INV, "d_mean")),
+    ("closure_runtime sigma < 0",
+     lambda: porebed.closure_runtime(0, D_MEAN, -1e-4, 0.4, mu=1e-3, rho=998, velocity=0.01),
+     (ERR, OOR, "sigma")),
+    ("closure_runtime sigma NaN",
+     lambda: porebed.closure_runtime(0, D_MEAN, NAN, 0.4, mu=1e-3, rho=998, velocity=0.01),
+     (ERR, INV, "sigma")),
+    ("closure_runtime porosity 1",
+     lambda: porebed.closure_runtime(0, D_MEAN, SIGMA, 1.0, mu=1e-3, rho=998, velocity=0.01),
+     (ERR, OOR, "porosity")),
+    ("closure_runtime mu inf",
+     lambda: porebed.closure_runtime(0, D_MEAN, SIGMA, 0.4, mu=INF, rho=998, velocity=0.01),
+     (ERR, INV, "mu")),
+    ("closure_runtime rho < 0",
+     lambda: porebed.closure_runtime(0, D_MEAN, SIGMA, 0.4, mu=1e-3, rho=-1.0, velocity=0.01),
+     (ERR, OOR, "rho")),
+    ("closure_runtime velocity inf",
+     lambda: porebed.closure_runtime(0, D_MEAN, SIGMA, 0.4, mu=1e-3, rho=998, velocity=INF),
+     (ERR, INV, "velocity")),
+    ("low-level closure_value_key(-1)", lambda: capi.pb_closure_value_key(-1), (VALUE, None, None)),
+    ("low-level closure_value_unit(count)",
+     lambda: capi.pb_closure_value_unit(porebed.PB_CLOSURE_COUNT), (VALUE, None, None)),
+    ("tortuosity key not a str", lambda: porebed.tortuosity(3, 0.4), (TypeError, None, "key")),
+    ("tortuosity empty key", lambda: porebed.tortuosity("", 0.4), (ERR, INV, "key")),
+    ("tortuosity key with NUL", lambda: porebed.tortuosity("weissberg\0", 0.4), (ERR, INV, "key")),
+    ("tortuosity porosity NaN", lambda: porebed.tortuosity("weissberg", NAN), (ERR, INV, "porosity")),
+    ("tortuosity porosity inf", lambda: porebed.tortuosity("weissberg", INF), (ERR, INV, "porosity")),
+    ("tortuosity porosity < 0", lambda: porebed.tortuosity("weissberg", -0.1),
+     (ERR, OOR, "porosity")),
+    ("tortuosity porosity 1", lambda: porebed.tortuosity("weissberg", 1.0), (ERR, OOR, "porosity")),
+    ("tortuosity parameter NaN", lambda: porebed.tortuosity("archie", 0.4, NAN),
+     (ERR, INV, "parameter")),
+    ("tortuosity NULL key (with a parameter), low level",
+     lambda: capi.pb_tortuosity_correlation_eval_with(None, 0.4, 2.0), (STATUS, NUL, "key")),
+    ("tortuosity correlation index = count, low level",
+     lambda: capi.pb_tortuosity_correlation_range(capi.pb_tortuosity_correlation_count()),
+     (STATUS, OOR, "index")),
+    ("tortuosity correlation text of index -1, low level",
+     lambda: capi.pb_tortuosity_correlation_text(-1, 0), (VALUE, None, None)),
+    ("tortuosity correlation text of field 99, low level",
+     lambda: capi.pb_tortuosity_correlation_text(0, 99), (VALUE, None, None)),
+    ("tortuosity correlation text of index = count, low level",
+     lambda: capi.pb_tortuosity_correlation_text(capi.pb_tortuosity_correlation_count(), 0),
+     (VALUE, None, None)),
 ]
 
 
@@ -2396,6 +2665,22 @@ def _with_bed(function):
 
 def _with_options(function):
     return _with_new(capi.pb_rem_options_create(), capi.pb_rem_options_destroy, function)
+
+
+def _binary_file(name):
+    """A file of binary junk (not a bed) in the temporary folder; its path."""
+    path = os.path.join(_BAD_FOLDER.name, name)
+    with open(path, "wb") as f:
+        f.write(bytes(range(256)) * 4)
+    return path
+
+
+def _vtk_file(name):
+    """A VTK file of a bed (not a CSV bed) in the temporary folder; its path."""
+    path = os.path.join(_BAD_FOLDER.name, name)
+    with small_bed()[0] as bed:
+        bed.write_vtk(path)
+    return path
 
 
 BAD_BED_INPUTS = [
@@ -2579,6 +2864,120 @@ BAD_BED_INPUTS = [
      lambda: _with_bed(lambda h: capi.pb_rem_run(h, REM_POROSITY, None, "no",
                                                  np.zeros(porebed.PB_REM_REPORT_COUNT))),
      (TypeError, None, "progress")),
+    # -- more containers and arrays
+    ("bed box lz = -inf", lambda: E(1.0, 1.0, -INF), (ERR, INV, "lz")),
+    ("bed box lx None", lambda: E(None, 1.0, 1.0), (TypeError, None, "lx")),
+    ("from_arrays box NaN", lambda: A(_C3, _R3, (1.0, NAN, 1.0)), (ERR, INV, "ly")),
+    ("from_arrays box inf", lambda: A(_C3, _R3, (1.0, 1.0, INF)), (ERR, INV, "lz")),
+    ("from_arrays box of 4 values", lambda: A(_C3, _R3, (1, 1, 1, 1)), (ERR, INV, "box")),
+    ("from_arrays infinite radius", lambda: A(_C3, [0.1, INF, 0.1], (1, 1, 1)),
+     (ERR, INV, "sphere 1: radius")),
+    ("from_arrays centers None", lambda: A(None, _R3, (1, 1, 1)), (ERR, INV, "centers")),
+    ("from_arrays 2 centres, 3 radii", lambda: A(_C3[:2], _R3, (1, 1, 1)), (ERR, INV, "radii")),
+    ("from_distribution porosity 0", lambda: porebed.Bed.from_distribution(rem_distribution(), 0.0),
+     (ERR, OOR, "porosity")),
+    ("from_distribution porosity -inf",
+     lambda: porebed.Bed.from_distribution(rem_distribution(), -INF), (ERR, INV, "porosity")),
+    ("from_distribution porosity a string",
+     lambda: porebed.Bed.from_distribution(rem_distribution(), "0.4"), (TypeError, None, "porosity")),
+    ("low-level bed_create NaN lx", lambda: capi.pb_bed_create(NAN, 1.0, 1.0, 0),
+     (STATUS, INV, "lx")),
+    ("low-level bed_create_from_distribution(None)",
+     lambda: capi.pb_bed_create_from_distribution(None, REM_POROSITY), (STATUS, NUL, "psd")),
+    ("low-level bed_create_from_arrays flags 8",
+     lambda: capi.pb_bed_create_from_arrays(np.ravel(_C3), _R3, 1.0, 1.0, 1.0, 8),
+     (STATUS, OOR, "flags")),
+    # -- more files: a directory, a missing folder, not a bed file, empty paths
+    ("read_csv a directory", lambda: porebed.Bed.read_csv(_BAD_FOLDER.name),
+     (ERR, IO, _BAD_FOLDER.name)),
+    ("read_csv not a bed file (binary junk)", lambda: porebed.Bed.read_csv(_binary_file("junk.bin")),
+     (ERR, PARSE, "junk.bin:1")),
+    ("read_csv a VTK file", lambda: porebed.Bed.read_csv(_vtk_file("bed.vtk")),
+     (ERR, PARSE, "bed.vtk:2: expected the header")),  # line 1 "# vtk ..." reads as a comment
+    ("read_csv NaN coordinate",
+     lambda: porebed.Bed.read_csv(_csv("nan.csv", "x,y,z,r\nnan,0.5,0.5,0.1\n")),
+     (ERR, PARSE, "nan.csv:2")),
+    ("read_csv negative radius",
+     lambda: porebed.Bed.read_csv(_csv("rneg.csv", "x,y,z,r\n0.5,0.5,0.5,-0.1\n")),
+     (ERR, PARSE, "rneg.csv:2: r")),
+    # (the writers refuse "" as PB_ERR_INVALID_ARGUMENT "path is empty"; the reader tries to open it)
+    ("read_csv empty path", lambda: porebed.Bed.read_csv(""), (ERR, IO, "cannot open ''")),
+    ("read_csv bytes path with NUL", lambda: porebed.Bed.read_csv(b"bed\0.csv"), (ERR, INV, "path")),
+    ("read_csv missing file in a missing folder, pathlib",
+     lambda: porebed.Bed.read_csv(pathlib.Path(_NO_FOLDER) / "sub" / "bed.csv"),
+     (ERR, IO, _NO_FOLDER + "/sub/bed.csv")),
+    ("write_vtk into a directory", lambda: small_bed()[0].write_vtk(_BAD_FOLDER.name),
+     (ERR, IO, _BAD_FOLDER.name)),
+    ("write_vtk empty path", lambda: small_bed()[0].write_vtk(""), (ERR, INV, "path")),
+    ("write_vtk path None", lambda: small_bed()[0].write_vtk(None), (TypeError, None, "path")),
+    ("write_vtk path with NUL", lambda: small_bed()[0].write_vtk("bed\0.vtk"), (ERR, INV, "path")),
+    ("write_csv path with NUL", lambda: small_bed()[0].write_csv("bed\0.csv"), (ERR, INV, "path")),
+    ("low-level read_csv empty path", lambda: capi.pb_bed_read_csv(""), (STATUS, IO, "''")),
+    ("low-level write_vtk NULL path", lambda: _with_bed(lambda h: capi.pb_bed_write_vtk(h, None)),
+     (STATUS, NUL, "path")),
+    ("low-level write_csv(None)", lambda: capi.pb_bed_write_csv(None, "bed.csv"),
+     (STATUS, NUL, "bed")),
+    # -- more properties and histograms
+    ("properties samples = 999", lambda: small_bed()[0].properties(samples=999),
+     (ERR, OOR, "samples")),
+    ("properties samples < 0", lambda: small_bed()[0].properties(samples=-1000),
+     (ERR, OOR, "samples")),
+    ("properties seed beyond int64", lambda: small_bed()[0].properties(seed=2 ** 63),
+     (ERR, OOR, "seed")),
+    ("histogram infinite edge", lambda: small_bed()[0].diameter_histogram([0.1, INF]),
+     (ERR, INV, "edges[1]")),
+    # (None as an array is numpy's [nan]: one edge)
+    ("histogram edges None", lambda: small_bed()[0].diameter_histogram(None),
+     (ERR, OOR, "n_edges = 1")),
+    ("low-level get_centers(None)", lambda: capi.pb_bed_get_centers(None, np.zeros(9)),
+     (STATUS, NUL, "bed")),
+    ("low-level get_radii(None)", lambda: capi.pb_bed_get_radii(None, np.zeros(3)),
+     (STATUS, NUL, "bed")),
+    ("low-level diameter_histogram(None)",
+     lambda: capi.pb_bed_diameter_histogram(None, [0.1, 0.2], np.zeros(1)), (STATUS, NUL, "bed")),
+    ("low-level bed_property_key(-1)", lambda: capi.pb_bed_property_key(-1), (VALUE, None, None)),
+    ("low-level bed_property_unit(count)",
+     lambda: capi.pb_bed_property_unit(porebed.PB_BED_COUNT), (VALUE, None, None)),
+    # -- a closed bed: every property and method
+    ("n of a closed bed", lambda: _closed_bed().n, (ERR, NUL, "bed")),
+    ("box of a closed bed", lambda: _closed_bed().box, (ERR, NUL, "bed")),
+    ("periodic_x of a closed bed", lambda: _closed_bed().periodic_x, (ERR, NUL, "bed")),
+    ("periodic_y of a closed bed", lambda: _closed_bed().periodic_y, (ERR, NUL, "bed")),
+    ("radii of a closed bed", lambda: _closed_bed().radii, (ERR, NUL, "bed")),
+    ("diameter_histogram of a closed bed",
+     lambda: _closed_bed().diameter_histogram([0.1, 0.5]), (ERR, NUL, "bed")),
+    ("write_vtk of a closed bed",
+     lambda: _closed_bed().write_vtk(os.path.join(_BAD_FOLDER.name, "closed.vtk")),
+     (ERR, NUL, "bed")),
+    ("copy of a closed bed", lambda: _closed_bed().copy(), (ERR, NUL, "bed")),
+    ("a closed bed says so", lambda: _closed_bed().properties(), (ERR, NUL, "was closed")),
+    # -- more options and arguments of the Radius Expansion Method (refused before any step)
+    ("generate porosity < 0", lambda: _generate(-0.1), (ERR, OOR, "porosity")),
+    ("generate porosity inf", lambda: _generate(INF), (ERR, INV, "porosity")),
+    ("generate porosity None", lambda: _generate(None), (TypeError, None, "porosity")),
+    ("generate option inf", lambda: _generate(options={"damping": INF}), (ERR, INV, "damping")),
+    ("generate damping < 0", lambda: _generate(options={"damping": -0.1}), (ERR, OOR, "damping")),
+    ("generate threads -1", lambda: _generate(options={"threads": -1}), (ERR, OOR, "threads")),
+    ("generate density 0", lambda: _generate(options={"density": 0.0}), (ERR, OOR, "density")),
+    ("generate contact_time < 0", lambda: _generate(options={"contact_time": -1e-3}),
+     (ERR, OOR, "contact_time")),
+    ("generate initial_porosity 1", lambda: _generate(options={"initial_porosity": 1.0}),
+     (ERR, OOR, "initial_porosity")),
+    ("generate option value None", lambda: _generate(options={"seed": None}),
+     (TypeError, None, "seed")),
+    ("low-level options_get(None)", lambda: capi.pb_rem_options_get(None, "seed"),
+     (STATUS, NUL, "options")),
+    ("low-level options_get NULL key",
+     lambda: _with_options(lambda o: capi.pb_rem_options_get(o, None)), (STATUS, NUL, "key")),
+    ("low-level options_set NaN",
+     lambda: _with_options(lambda o: capi.pb_rem_options_set(o, "damping", NAN)),
+     (STATUS, INV, "damping")),
+    ("low-level rem_option_key(-1)", lambda: capi.pb_rem_option_key(-1), (VALUE, None, None)),
+    ("low-level rem_option_key(count)",
+     lambda: capi.pb_rem_option_key(capi.pb_rem_option_count()), (VALUE, None, None)),
+    ("low-level rem_report_key(-1)", lambda: capi.pb_rem_report_key(-1), (VALUE, None, None)),
+    ("low-level rem_report_key(count)",
+     lambda: capi.pb_rem_report_key(porebed.PB_REM_REPORT_COUNT), (VALUE, None, None)),
 ]
 
 
@@ -2807,6 +3206,94 @@ BAD_PTM_INPUTS = [
     ("low-level write_heatmap_svg path with NUL",
      lambda: _with_ptm_result(lambda r: capi.pb_ptm_result_write_heatmap_svg(r, "m\0.svg")),
      (ValueError, None, "null")),
+    # -- more grids and options
+    ("tortuosity ny not an integer", lambda: _ptm(ny=2.0), (TypeError, None, "ny")),
+    ("tortuosity ny beyond int32", lambda: _ptm(ny=-2 ** 40), (ERR, OOR, "ny")),
+    ("tortuosity nx = 100001", lambda: _ptm(nx=100001), (ERR, OOR, "nx")),
+    ("tortuosity step_guard 0", lambda: _ptm(options={"step_guard": 0}), (ERR, OOR, "step_guard")),
+    ("tortuosity close_distance < 0", lambda: _ptm(options={"close_distance": -1}),
+     (ERR, OOR, "close_distance")),
+    ("tortuosity degenerate_tolerance < 0", lambda: _ptm(options={"degenerate_tolerance": -1e-3}),
+     (ERR, OOR, "degenerate_tolerance")),
+    ("tortuosity core_fraction 0.5", lambda: _ptm(options={"core_fraction": 0.5}),
+     (ERR, OOR, "core_fraction")),
+    ("tortuosity vertical_start 2", lambda: _ptm(options={"vertical_start": 2}),
+     (ERR, OOR, "vertical_start")),
+    ("tortuosity particle_choice 2", lambda: _ptm(options={"particle_choice": 2}),
+     (ERR, OOR, "particle_choice")),
+    ("tortuosity ideal_location -1", lambda: _ptm(options={"ideal_location": -1}),
+     (ERR, OOR, "ideal_location")),
+    ("tortuosity end_rule 2", lambda: _ptm(options={"end_rule": 2}), (ERR, OOR, "end_rule")),
+    ("tortuosity end_reach < 0", lambda: _ptm(options={"end_reach": -1}), (ERR, OOR, "end_reach")),
+    ("tortuosity threads -1", lambda: _ptm(options={"threads": -1}), (ERR, OOR, "threads")),
+    ("tortuosity margin < 0", lambda: _ptm(options={"margin": -1e-3}), (ERR, OOR, "margin")),
+    ("tortuosity option value None", lambda: _ptm(options={"margin": None}),
+     (TypeError, None, "margin")),
+    ("tortuosity axis None", lambda: _ptm(axis=None), (TypeError, None, "axis")),
+    ("tortuosity axis -1", lambda: _ptm(axis=-1), (ERR, OOR, "axis")),
+    ("tortuosity axis 'Z'", lambda: _ptm(axis="Z"), (ERR, INV, "axis = 'Z'")),
+    # -- a closed result: every method
+    ("polyline of a closed result", lambda: _closed_ptm_result().polyline(0, 0),
+     (ERR, NUL, "result")),
+    ("write_heatmap_svg of a closed result",
+     lambda: _closed_ptm_result().write_heatmap_svg(os.path.join(_BAD_FOLDER.name, "c.svg")),
+     (ERR, NUL, "result")),
+    ("write_paths_vtk of a closed result",
+     lambda: _closed_ptm_result().write_paths_vtk(os.path.join(_BAD_FOLDER.name, "c.vtk")),
+     (ERR, NUL, "result")),
+    ("a closed result says so", lambda: _closed_ptm_result().paths(), (ERR, NUL, "was closed")),
+    # -- more files
+    ("write_map_csv into a directory", lambda: _ptm_result().write_map_csv(_BAD_FOLDER.name),
+     (ERR, IO, _BAD_FOLDER.name)),
+    ("write_heatmap_svg unwritable path",
+     lambda: _ptm_result().write_heatmap_svg(_NO_FOLDER + "/m.svg"), (ERR, IO, _NO_FOLDER + "/m.svg")),
+    ("write_heatmap_svg path None", lambda: _ptm_result().write_heatmap_svg(None),
+     (TypeError, None, "path")),
+    ("write_paths_vtk into a directory",
+     lambda: _ptm_result(polylines=True).write_paths_vtk(_BAD_FOLDER.name),
+     (ERR, IO, _BAD_FOLDER.name)),
+    ("write_paths_vtk unwritable path",
+     lambda: _ptm_result(polylines=True).write_paths_vtk(_NO_FOLDER + "/p.vtk"),
+     (ERR, IO, _NO_FOLDER + "/p.vtk")),
+    ("write_paths_vtk empty path", lambda: _ptm_result(polylines=True).write_paths_vtk(""),
+     (ERR, INV, "path")),
+    # -- more low level
+    ("low-level ptm options_get(None)", lambda: capi.pb_ptm_options_get(None, "axis"),
+     (STATUS, NUL, "options")),
+    ("low-level ptm options_get NULL key",
+     lambda: _with_ptm_options(lambda o: capi.pb_ptm_options_get(o, None)), (STATUS, NUL, "key")),
+    ("low-level ptm options_set NaN",
+     lambda: _with_ptm_options(lambda o: capi.pb_ptm_options_set(o, "step_guard", NAN)),
+     (STATUS, INV, "step_guard")),
+    ("low-level ptm options_set_variant(None)",
+     lambda: capi.pb_ptm_options_set_variant(None, "S0"), (STATUS, NUL, "options")),
+    ("low-level ptm options_variant(None)", lambda: capi.pb_ptm_options_variant(None),
+     (VALUE, None, None)),
+    ("low-level ptm_result_get_summary(None)",
+     lambda: capi.pb_ptm_result_get_summary(None, np.zeros(30)), (STATUS, NUL, "result")),
+    ("low-level ptm_result_get_paths(None)",
+     lambda: capi.pb_ptm_result_get_paths(None, 6, None, None, None, None, None, None, None, None),
+     (STATUS, NUL, "result")),
+    ("low-level ptm_result_get_polyline(None)",
+     lambda: capi.pb_ptm_result_get_polyline(None, 0, None), (STATUS, NUL, "result")),
+    ("low-level write_map_csv(None)", lambda: capi.pb_ptm_result_write_map_csv(None, "m.csv"),
+     (STATUS, NUL, "result")),
+    ("low-level write_heatmap_svg(None)",
+     lambda: capi.pb_ptm_result_write_heatmap_svg(None, "m.svg"), (STATUS, NUL, "result")),
+    ("low-level write_paths_vtk NULL path",
+     lambda: _with_ptm_result(lambda r: capi.pb_ptm_result_write_paths_vtk(r, None), 1),
+     (STATUS, NUL, "path")),
+    ("low-level ptm_option_key(-1)", lambda: capi.pb_ptm_option_key(-1), (VALUE, None, None)),
+    ("low-level ptm_option_key(count)",
+     lambda: capi.pb_ptm_option_key(capi.pb_ptm_option_count()), (VALUE, None, None)),
+    ("low-level ptm_summary_key(-1)", lambda: capi.pb_ptm_summary_key(-1), (VALUE, None, None)),
+    ("low-level ptm_summary_unit(count)",
+     lambda: capi.pb_ptm_summary_unit(porebed.PB_PTM_SUMMARY_COUNT), (VALUE, None, None)),
+    ("low-level ptm_variant_name(-1)", lambda: capi.pb_ptm_variant_name(-1), (VALUE, None, None)),
+    ("low-level ptm_variant_name(count)",
+     lambda: capi.pb_ptm_variant_name(capi.pb_ptm_variant_count()), (VALUE, None, None)),
+    ("path_status_name of a float", lambda: porebed.path_status_name(1.5),
+     (TypeError, None, "float")),
 ]
 
 
@@ -3059,6 +3546,44 @@ BAD_PORE_INPUTS = [
     ("low-level pore write_vtk path with NUL",
      lambda: _with_pore_result(lambda r, n, m: capi.pb_pore_result_write_vtk(r, "n\0.vtk")),
      (ValueError, None, "null")),
+    # -- more options and axes
+    ("permeability merge_distance < 0", lambda: _perm(options={"merge_distance": -0.1}),
+     (ERR, OOR, "merge_distance")),
+    ("permeability interior_fraction < 0", lambda: _perm(options={"interior_fraction": -0.1}),
+     (ERR, OOR, "interior_fraction")),
+    ("permeability core_band < 0", lambda: _perm(options={"core_band": -1}),
+     (ERR, OOR, "core_band")),
+    ("permeability tau_nx 1.5", lambda: _perm(options={"tau_nx": 1.5, "tau_ny": 2}),
+     (ERR, OOR, "tau_nx")),
+    ("permeability tau_nx 0 but tau_ny 2", lambda: _perm(options={"tau_nx": 0, "tau_ny": 2}),
+     (ERR, OOR, "tau_nx")),
+    ("permeability max_iterations 1.5", lambda: _perm(options={"max_iterations": 1.5}),
+     (ERR, OOR, "max_iterations")),
+    ("permeability threads -1", lambda: _perm(options={"threads": -1}), (ERR, OOR, "threads")),
+    ("permeability margin NaN", lambda: _perm(options={"margin": NAN}), (ERR, INV, "margin")),
+    ("permeability hydraulic_radius NaN", lambda: _perm(options={"hydraulic_radius": NAN}),
+     (ERR, INV, "hydraulic_radius")),
+    ("permeability option value None", lambda: _perm(options={"tolerance": None}),
+     (TypeError, None, "tolerance")),
+    ("permeability axis 'X'", lambda: _perm(axis="X"), (ERR, INV, "axis = 'X'")),
+    ("permeability axis None", lambda: _perm(axis=None), (TypeError, None, "axis")),
+    ("a closed permeability result says so", lambda: _closed_perm_result().pores(),
+     (ERR, NUL, "was closed")),
+    ("pore_boundary_name of a str", lambda: porebed.pore_boundary_name("inlet"),
+     (ValueError, None, "inlet")),
+    # -- more low level
+    ("low-level pore options_get NULL key",
+     lambda: _with_pore_options(lambda o: capi.pb_pore_options_get(o, None)), (STATUS, NUL, "key")),
+    ("low-level pore options_set NaN",
+     lambda: _with_pore_options(lambda o: capi.pb_pore_options_set(o, "tolerance", NAN)),
+     (STATUS, INV, "tolerance")),
+    ("low-level pore_option_key(-1)", lambda: capi.pb_pore_option_key(-1), (VALUE, None, None)),
+    ("low-level pore_option_key(count)",
+     lambda: capi.pb_pore_option_key(capi.pb_pore_option_count()), (VALUE, None, None)),
+    ("low-level pore_summary_key(-1)", lambda: capi.pb_pore_summary_key(-1), (VALUE, None, None)),
+    ("low-level pore_summary_key(count)",
+     lambda: capi.pb_pore_summary_key(porebed.PB_PORE_SUMMARY_COUNT), (VALUE, None, None)),
+    ("low-level pore_summary_unit(-1)", lambda: capi.pb_pore_summary_unit(-1), (VALUE, None, None)),
 ]
 
 
@@ -3068,7 +3593,402 @@ def _read_only_array(n):
     return buffer
 
 
+
+# The memory limit (pb_set_memory_limit): values out of range, and requests above the limit that
+# are refused before anything is allocated. Rows that lower the limit restore the default after
+# the call, whatever happens (the survivors check after every row that it is back).
+RES = "PB_ERR_RESOURCE_LIMIT"
+MIB = 2 ** 20
+
+
+def _at_memory_limit(call, limit=MIB):
+    """call() with the memory limit at `limit` bytes; the default is restored afterwards."""
+    porebed.set_memory_limit(limit)
+    try:
+        return call()
+    finally:
+        porebed.set_memory_limit(0)
+
+
+def _refused_fast(call, seconds=5.0):
+    """call() (which must fail), and an AssertionError instead if it took longer than `seconds`
+    (a request too big to run must be refused up front, not after allocating or computing)."""
+    start = time.monotonic()
+    try:
+        return call()
+    finally:
+        elapsed = time.monotonic() - start
+        if elapsed > seconds:
+            raise AssertionError("the refusal took %.1f s, more than %.1f s" % (elapsed, seconds))
+
+
+def _huge_gaussian_bed():
+    """Bed.from_distribution of a Gaussian of 10^9 whole spheres (the distribution itself is
+    101 bins)."""
+    with G(D_MEAN, SIGMA, 101, 10 ** 9, porebed.COUNTS_LARGEST_REMAINDER) as psd:
+        return porebed.Bed.from_distribution(psd, POROSITY)
+
+
+def _spheres(n):
+    """Centres (n, 3) and radii of n small spheres in a unit box."""
+    return np.full((n, 3), 0.5), np.full(n, 1e-3)
+
+
+BAD_LIMIT_INPUTS = [
+    ("set_memory_limit -1", lambda: porebed.set_memory_limit(-1), (ERR, OOR, "bytes = -1 ")),
+    ("set_memory_limit 1", lambda: porebed.set_memory_limit(1), (ERR, OOR, "bytes = 1 ")),
+    ("set_memory_limit 1 MiB - 1", lambda: porebed.set_memory_limit(MIB - 1),
+     (ERR, OOR, "bytes = 1048575")),
+    ("set_memory_limit 2^50 + 1", lambda: porebed.set_memory_limit(2 ** 50 + 1),
+     (ERR, OOR, "bytes = 1125899906842625")),
+    ("set_memory_limit -2^63", lambda: porebed.set_memory_limit(-2 ** 63), (ERR, OOR, "bytes")),
+    ("set_memory_limit 2^63 (beyond int64)", lambda: porebed.set_memory_limit(2 ** 63),
+     (ERR, OOR, "bytes")),
+    ("set_memory_limit 1.5", lambda: porebed.set_memory_limit(1.5), (TypeError, None, "bytes")),
+    ("set_memory_limit None", lambda: porebed.set_memory_limit(None), (TypeError, None, "bytes")),
+    ("low-level set_memory_limit -5", lambda: capi.pb_set_memory_limit(-5),
+     (STATUS, OOR, "bytes = -5")),
+    # with the limit at 1 MiB
+    ("a 10^9-sphere Gaussian bed at 1 MiB", lambda: _at_memory_limit(_huge_gaussian_bed),
+     (ERR, RES, "memory limit")),
+    ("a 10^5-sphere Gaussian bed at 1 MiB",
+     lambda: _at_memory_limit(lambda: porebed.Bed.from_distribution(
+         rem_distribution_of(10 ** 5), POROSITY)), (ERR, RES, "memory limit")),
+    ("a 10^5-sphere bed from arrays at 1 MiB",
+     lambda: _at_memory_limit(lambda: A(*_spheres(10 ** 5), (1, 1, 1))), (ERR, RES, "memory limit")),
+    ("low-level 10^5-sphere bed from arrays at 1 MiB",
+     lambda: _at_memory_limit(lambda: capi.pb_bed_create_from_arrays(
+         np.full(3 * 10 ** 5, 0.5), np.full(10 ** 5, 1e-3), 1.0, 1.0, 1.0, 0)),
+     (STATUS, RES, "memory limit")),
+    ("a fit of 10^4 points at 1 MiB",
+     lambda: _at_memory_limit(lambda: porebed.fit_models(np.linspace(0, 1, 10 ** 4),
+                                                         np.linspace(1, 2, 10 ** 4))),
+     (ERR, RES, "memory limit")),
+    ("a 10^5 x 10^5 tortuosity grid at 1 MiB", lambda: _at_memory_limit(lambda: _ptm(100000, 100000)),
+     (ERR, RES, "nx * ny")),
+    ("a 300 x 300 tortuosity grid at 1 MiB", lambda: _at_memory_limit(lambda: _ptm(300, 300)),
+     (ERR, RES, "memory limit")),
+    ("a pore network at 1 MiB", lambda: _at_memory_limit(_perm), (ERR, RES, "memory limit")),
+    # with the default limit: refused at once
+    ("a 10^9-sphere Gaussian bed, default limit, refused fast",
+     lambda: _refused_fast(_huge_gaussian_bed), (ERR, RES, "spheres")),
+    ("a 10^5 x 10^5 tortuosity grid, default limit, refused fast",
+     lambda: _refused_fast(lambda: _ptm(100000, 100000)), (ERR, RES, "nx * ny")),
+    ("a 40000 x 25000 tortuosity grid, default limit, refused fast",
+     lambda: _refused_fast(lambda: _ptm(40000, 25000)), (ERR, RES, "40000 x 25000")),
+]
+
+
+def rem_distribution_of(n):
+    return G(D_MEAN, REM_SIGMA, n_particles=n, rounding=porebed.COUNTS_LARGEST_REMAINDER)
+
+
+# Destroyed handles, through the low-level module (the package itself never hands C a closed
+# object's handle: it passes NULL, see the "closed" rows above). With the live-handle registry
+# (capi/src/handle_registry.h) every entry point refuses a destroyed handle with
+# PB_ERR_INVALID_HANDLE, "<argument> is not a live pb_<type>", without reading it, and destroying
+# it again is a no-op. Each row makes the handle, destroys it and uses it at once (nothing of the
+# same type is made in between, so its address cannot have been reused by a live handle).
+INVALID_HANDLE = "PB_ERR_INVALID_HANDLE"
+
+
+def _dead(created, destroy):
+    """The pointer of a handle made by created = (status, handle) and destroyed at once."""
+    status, handle = created
+    assert status == 0, porebed.last_error()
+    destroy(handle)
+    return handle
+
+
+def _dead_psd():
+    return _dead(capi.pb_psd_create_gaussian(D_MEAN, SIGMA, 101, 10000, 0, 0), capi.pb_psd_destroy)
+
+
+def _dead_fit():
+    return _dead(capi.pb_fit_models(_FX, _FY, None, porebed.MODEL_MASK_ALL), capi.pb_fit_destroy)
+
+
+def _dead_bed():
+    return _dead(capi.pb_bed_create_from_arrays(np.ravel(_C3), _R3, 1.0, 1.0, 1.0, 0),
+                 capi.pb_bed_destroy)
+
+
+def _dead_rem_options():
+    return _dead(capi.pb_rem_options_create(), capi.pb_rem_options_destroy)
+
+
+def _dead_ptm_options():
+    return _dead(capi.pb_ptm_options_create(), capi.pb_ptm_options_destroy)
+
+
+def _dead_pore_options():
+    return _dead(capi.pb_pore_options_create(), capi.pb_pore_options_destroy)
+
+
+def _dead_ptm_result():
+    return _with_lattice(lambda b: _dead(capi.pb_tortuosity_grid(b, 3, 2, None, None, None, None),
+                                         capi.pb_ptm_result_destroy))
+
+
+def _dead_pore_result():
+    return _with_pore_result(lambda r, n, m: r)  # destroyed when _with_pore_result returns
+
+
+def _unwritten(name, call):
+    """call(path) for a path in the temporary folder, which must not be written; its result."""
+    path = os.path.join(_BAD_FOLDER.name, name)
+    result = call(path)
+    assert not os.path.exists(path), "a refused call wrote " + path
+    return result
+
+
+def _live(what):
+    return "%s is not a live" % what
+
+
+DESTROYED_INPUTS = [
+    # pb_psd
+    ("destroyed psd: info", lambda: capi.pb_psd_info(_dead_psd()),
+     (STATUS, INVALID_HANDLE, _live("psd"))),
+    ("destroyed psd: moments", lambda: capi.pb_psd_moments(_dead_psd()),
+     (STATUS, INVALID_HANDLE, _live("psd"))),
+    ("destroyed psd: get_diameters", lambda: capi.pb_psd_get_diameters(_dead_psd(), np.zeros(101)),
+     (STATUS, INVALID_HANDLE, _live("psd"))),
+    ("destroyed psd: get_counts", lambda: capi.pb_psd_get_counts(_dead_psd(), np.zeros(101)),
+     (STATUS, INVALID_HANDLE, _live("psd"))),
+    ("destroyed psd: direct_properties",
+     lambda: capi.pb_direct_properties(_dead_psd(), POROSITY, np.zeros(porebed.PB_DIRECT_COUNT)),
+     (STATUS, INVALID_HANDLE, _live("psd"))),
+    ("destroyed psd: closure_for_distribution",
+     lambda: capi.pb_closure_for_distribution(_dead_psd(), 0, 0.4, 0.0, 1e-3, 998, 0.01,
+                                              np.zeros(porebed.PB_CLOSURE_COUNT)),
+     (STATUS, INVALID_HANDLE, _live("psd"))),
+    ("destroyed psd: bed_create_from_distribution",
+     lambda: capi.pb_bed_create_from_distribution(_dead_psd(), REM_POROSITY),
+     (STATUS, INVALID_HANDLE, _live("psd"))),
+    ("destroyed psd: destroyed again", lambda: capi.pb_psd_destroy(_dead_psd()), (VALUE, None, None)),
+    # pb_fit
+    ("destroyed fit: best", lambda: capi.pb_fit_best(_dead_fit()),
+     (STATUS, INVALID_HANDLE, _live("fit"))),
+    ("destroyed fit: model_info", lambda: capi.pb_fit_model_info(_dead_fit(), 2),
+     (STATUS, INVALID_HANDLE, _live("fit"))),
+    ("destroyed fit: model_note", lambda: capi.pb_fit_model_note(_dead_fit(), 2),
+     ("None", None, _live("fit"))),
+    ("destroyed fit: params", lambda: capi.pb_fit_params(_dead_fit(), 2, np.zeros(3)),
+     (STATUS, INVALID_HANDLE, _live("fit"))),
+    ("destroyed fit: stderrs", lambda: capi.pb_fit_stderrs(_dead_fit(), 2, np.zeros(3)),
+     (STATUS, INVALID_HANDLE, _live("fit"))),
+    ("destroyed fit: statistics",
+     lambda: capi.pb_fit_statistics(_dead_fit(), 2, np.zeros(porebed.PB_FIT_STAT_COUNT)),
+     (STATUS, INVALID_HANDLE, _live("fit"))),
+    ("destroyed fit: residuals", lambda: capi.pb_fit_residuals(_dead_fit(), 2, np.zeros(12)),
+     (STATUS, INVALID_HANDLE, _live("fit"))),
+    ("destroyed fit: eval", lambda: capi.pb_fit_eval(_dead_fit(), 2, [0.5], np.zeros(1)),
+     (STATUS, INVALID_HANDLE, _live("fit"))),
+    ("destroyed fit: sensitivity",
+     lambda: capi.pb_fit_sensitivity(_dead_fit(), 2, 0.05, [0.5], np.zeros(1)),
+     (STATUS, INVALID_HANDLE, _live("fit"))),
+    ("destroyed fit: destroyed again", lambda: capi.pb_fit_destroy(_dead_fit()), (VALUE, None, None)),
+    # pb_bed
+    ("destroyed bed: info", lambda: capi.pb_bed_info(_dead_bed()),
+     (STATUS, INVALID_HANDLE, _live("bed"))),
+    ("destroyed bed: get_centers", lambda: capi.pb_bed_get_centers(_dead_bed(), np.zeros(9)),
+     (STATUS, INVALID_HANDLE, _live("bed"))),
+    ("destroyed bed: get_radii", lambda: capi.pb_bed_get_radii(_dead_bed(), np.zeros(3)),
+     (STATUS, INVALID_HANDLE, _live("bed"))),
+    ("destroyed bed: write_csv",
+     lambda: _unwritten("dead.csv", lambda path: capi.pb_bed_write_csv(_dead_bed(), path)),
+     (STATUS, INVALID_HANDLE, _live("bed"))),
+    ("destroyed bed: write_vtk",
+     lambda: _unwritten("dead.vtk", lambda path: capi.pb_bed_write_vtk(_dead_bed(), path)),
+     (STATUS, INVALID_HANDLE, _live("bed"))),
+    ("destroyed bed: properties",
+     lambda: capi.pb_bed_properties(_dead_bed(), 1000, 1, np.zeros(porebed.PB_BED_COUNT)),
+     (STATUS, INVALID_HANDLE, _live("bed"))),
+    ("destroyed bed: diameter_histogram",
+     lambda: capi.pb_bed_diameter_histogram(_dead_bed(), [0.1, 0.3], np.zeros(1)),
+     (STATUS, INVALID_HANDLE, _live("bed"))),
+    ("destroyed bed: rem_run",
+     lambda: capi.pb_rem_run(_dead_bed(), REM_POROSITY, None, None,
+                             np.zeros(porebed.PB_REM_REPORT_COUNT)),
+     (STATUS, INVALID_HANDLE, _live("bed"))),
+    ("destroyed bed: tortuosity_grid",
+     lambda: capi.pb_tortuosity_grid(_dead_bed(), 3, 2, None, None, None, None),
+     (STATUS, INVALID_HANDLE, _live("bed"))),
+    ("destroyed bed: permeability",
+     lambda: capi.pb_permeability(_dead_bed(), capi.PB_AXIS_Z, None, None, None),
+     (STATUS, INVALID_HANDLE, _live("bed"))),
+    ("destroyed bed: destroyed again", lambda: capi.pb_bed_destroy(_dead_bed()), (VALUE, None, None)),
+    # pb_rem_options
+    ("destroyed REM options: set", lambda: capi.pb_rem_options_set(_dead_rem_options(), "seed", 2.0),
+     (STATUS, INVALID_HANDLE, _live("options"))),
+    ("destroyed REM options: get", lambda: capi.pb_rem_options_get(_dead_rem_options(), "seed"),
+     (STATUS, INVALID_HANDLE, _live("options"))),
+    ("destroyed REM options: rem_run",
+     lambda: _with_bed(lambda b: capi.pb_rem_run(b, REM_POROSITY, _dead_rem_options(), None,
+                                                 np.zeros(porebed.PB_REM_REPORT_COUNT))),
+     (STATUS, INVALID_HANDLE, _live("options"))),
+    ("destroyed REM options: destroyed again",
+     lambda: capi.pb_rem_options_destroy(_dead_rem_options()), (VALUE, None, None)),
+    # pb_ptm_options
+    ("destroyed PTM options: set",
+     lambda: capi.pb_ptm_options_set(_dead_ptm_options(), "margin", 0.0),
+     (STATUS, INVALID_HANDLE, _live("options"))),
+    ("destroyed PTM options: get", lambda: capi.pb_ptm_options_get(_dead_ptm_options(), "margin"),
+     (STATUS, INVALID_HANDLE, _live("options"))),
+    ("destroyed PTM options: set_variant",
+     lambda: capi.pb_ptm_options_set_variant(_dead_ptm_options(), "S2"),
+     (STATUS, INVALID_HANDLE, _live("options"))),
+    ("destroyed PTM options: variant", lambda: capi.pb_ptm_options_variant(_dead_ptm_options()),
+     (VALUE, None, None)),
+    ("destroyed PTM options: tortuosity_grid",
+     lambda: _with_lattice(lambda b: capi.pb_tortuosity_grid(b, 3, 2, _dead_ptm_options(), None,
+                                                             None, None)),
+     (STATUS, INVALID_HANDLE, _live("options"))),
+    ("destroyed PTM options: destroyed again",
+     lambda: capi.pb_ptm_options_destroy(_dead_ptm_options()), (VALUE, None, None)),
+    # pb_ptm_result
+    ("destroyed PTM result: info", lambda: capi.pb_ptm_result_info(_dead_ptm_result()),
+     (STATUS, INVALID_HANDLE, _live("result"))),
+    ("destroyed PTM result: get_map",
+     lambda: capi.pb_ptm_result_get_map(_dead_ptm_result(), np.zeros(_NPTM)),
+     (STATUS, INVALID_HANDLE, _live("result"))),
+    ("destroyed PTM result: get_summary",
+     lambda: capi.pb_ptm_result_get_summary(_dead_ptm_result(),
+                                            np.zeros(porebed.PB_PTM_SUMMARY_COUNT)),
+     (STATUS, INVALID_HANDLE, _live("result"))),
+    ("destroyed PTM result: get_paths",
+     lambda: capi.pb_ptm_result_get_paths(_dead_ptm_result(), _NPTM, None, None,
+                                          np.zeros(_NPTM), None, None, None, None, None),
+     (STATUS, INVALID_HANDLE, _live("result"))),
+    ("destroyed PTM result: get_polyline",
+     lambda: capi.pb_ptm_result_get_polyline(_dead_ptm_result(), 0, None),
+     (STATUS, INVALID_HANDLE, _live("result"))),
+    ("destroyed PTM result: write_map_csv",
+     lambda: _unwritten("dead_map.csv",
+                        lambda path: capi.pb_ptm_result_write_map_csv(_dead_ptm_result(), path)),
+     (STATUS, INVALID_HANDLE, _live("result"))),
+    ("destroyed PTM result: write_heatmap_svg",
+     lambda: _unwritten("dead.svg",
+                        lambda path: capi.pb_ptm_result_write_heatmap_svg(_dead_ptm_result(), path)),
+     (STATUS, INVALID_HANDLE, _live("result"))),
+    ("destroyed PTM result: write_paths_vtk",
+     lambda: _unwritten("dead_paths.vtk",
+                        lambda path: capi.pb_ptm_result_write_paths_vtk(_dead_ptm_result(), path)),
+     (STATUS, INVALID_HANDLE, _live("result"))),
+    ("destroyed PTM result: destroyed again",
+     lambda: capi.pb_ptm_result_destroy(_dead_ptm_result()), (VALUE, None, None)),
+    # pb_pore_options
+    ("destroyed pore options: set",
+     lambda: capi.pb_pore_options_set(_dead_pore_options(), "tau_nx", 2.0),
+     (STATUS, INVALID_HANDLE, _live("options"))),
+    ("destroyed pore options: get", lambda: capi.pb_pore_options_get(_dead_pore_options(), "tau_nx"),
+     (STATUS, INVALID_HANDLE, _live("options"))),
+    ("destroyed pore options: permeability",
+     lambda: _with_pore_lattice(lambda b: capi.pb_permeability(b, capi.PB_AXIS_Z,
+                                                               _dead_pore_options(), None, None)),
+     (STATUS, INVALID_HANDLE, _live("options"))),
+    ("destroyed pore options: destroyed again",
+     lambda: capi.pb_pore_options_destroy(_dead_pore_options()), (VALUE, None, None)),
+    # pb_pore_result
+    ("destroyed pore result: info", lambda: capi.pb_pore_result_info(_dead_pore_result()),
+     (STATUS, INVALID_HANDLE, _live("result"))),
+    ("destroyed pore result: get_summary",
+     lambda: capi.pb_pore_result_get_summary(_dead_pore_result(),
+                                             np.zeros(porebed.PB_PORE_SUMMARY_COUNT)),
+     (STATUS, INVALID_HANDLE, _live("result"))),
+    ("destroyed pore result: get_tau_map",
+     lambda: capi.pb_pore_result_get_tau_map(_dead_pore_result(), np.zeros(4)),
+     (STATUS, INVALID_HANDLE, _live("result"))),
+    ("destroyed pore result: get_pores",
+     lambda: capi.pb_pore_result_get_pores(_dead_pore_result(), 0, None, None, None, None),
+     (STATUS, INVALID_HANDLE, _live("result"))),
+    ("destroyed pore result: get_throats",
+     lambda: capi.pb_pore_result_get_throats(_dead_pore_result(), 0, None, None, None, None, None),
+     (STATUS, INVALID_HANDLE, _live("result"))),
+    ("destroyed pore result: write_vtk",
+     lambda: _unwritten("dead_network.vtk",
+                        lambda path: capi.pb_pore_result_write_vtk(_dead_pore_result(), path)),
+     (STATUS, INVALID_HANDLE, _live("result"))),
+    ("destroyed pore result: destroyed again",
+     lambda: capi.pb_pore_result_destroy(_dead_pore_result()), (VALUE, None, None)),
+]
+
+
+def _probe_destroyed_handles():
+    """Runs every DESTROYED_INPUTS call, unchecked, naming each on stderr first: the child process
+    of test_destroyed_handle_matrix, so that a crash (a destroyed handle read as freed memory, a
+    double free) kills only it and the parent can tell which row it was."""
+    for label, call, _ in DESTROYED_INPUTS:
+        print("probe: " + label, file=sys.stderr, flush=True)
+        try:
+            call()
+        except Exception:  # the rows are checked in the parent
+            pass
+    print("probe: done", file=sys.stderr, flush=True)
+
+
+class _Survivors:
+    """Objects made before a matrix runs. After every row they must still work and be unchanged:
+    a distribution, a fit, a bed, a tortuosity result, a permeability result and its bed, a
+    low-level options handle of each kind (with a non-default value), and the memory limit."""
+
+    def __init__(self):
+        self.psd = paper_gaussian()
+        self.direct = porebed.direct_properties(self.psd, POROSITY)
+        self.counts = self.psd.counts
+        self.fit = _quadratic_fit()
+        self.params = self.fit.params()
+        self.bed, self.centers, self.radii = small_bed()
+        self.ptm = _ptm_result()
+        self.ptm_tau = self.ptm.paths()["tau"].copy()
+        self.pore_bed = pore_lattice_bed()
+        self.pore_centers = self.pore_bed.centers.copy()
+        self.pore = self.pore_bed.permeability(options=_PORE_SMALL)
+        self.pressure = self.pore.pores()["pressure"].copy()
+        self.options = []
+        for create, setter, getter, destroy, key, value in (
+                (capi.pb_rem_options_create, capi.pb_rem_options_set, capi.pb_rem_options_get,
+                 capi.pb_rem_options_destroy, "seed", 7.0),
+                (capi.pb_ptm_options_create, capi.pb_ptm_options_set, capi.pb_ptm_options_get,
+                 capi.pb_ptm_options_destroy, "margin", 1e-4),
+                (capi.pb_pore_options_create, capi.pb_pore_options_set, capi.pb_pore_options_get,
+                 capi.pb_pore_options_destroy, "tau_nx", 3.0)):
+            status, handle = create()
+            assert status == 0 and setter(handle, key, value) == 0, porebed.last_error()
+            self.options.append((handle, getter, destroy, key, value))
+        self.memory_limit = porebed.memory_limit()
+
+    def check(self, test):
+        test.assertEqual(self.psd.n_bins, 101)
+        np.testing.assert_array_equal(self.psd.counts, self.counts)
+        test.assertEqual(porebed.direct_properties(self.psd, POROSITY), self.direct)
+        np.testing.assert_array_equal(self.fit.params(), self.params)
+        np.testing.assert_array_equal(self.bed.centers, self.centers)
+        np.testing.assert_array_equal(self.bed.radii, self.radii)
+        np.testing.assert_array_equal(self.ptm.paths()["tau"], self.ptm_tau)
+        np.testing.assert_array_equal(self.pore_bed.centers, self.pore_centers)
+        np.testing.assert_array_equal(self.pore.pores()["pressure"], self.pressure)
+        for handle, getter, _, key, value in self.options:
+            test.assertEqual(getter(handle, key), (0, value))
+        test.assertEqual(porebed.memory_limit(), self.memory_limit)
+
+    def close(self):
+        for obj in (self.psd, self.fit, self.bed, self.ptm, self.pore, self.pore_bed):
+            obj.close()
+        for handle, _, destroy, _, _ in self.options:
+            destroy(handle)
+
+
 class BadInputMatrixTest(unittest.TestCase):
+    def setUp(self):
+        self.survivors = _Survivors()
+
+    def tearDown(self):
+        gc.collect()
+        self.survivors.check(self)
+        self.survivors.close()
+
     def _check_case(self, kind, status, needle, call):
         """One case: the call fails as (kind, status, needle) says (see BAD_INPUTS)."""
         porebed.clear_error()
@@ -3091,66 +4011,77 @@ class BadInputMatrixTest(unittest.TestCase):
         elif kind == "None":  # a string function: NULL (None), message in last_error
             self.assertIsNone(call())
             self.assertIn(needle, porebed.last_error())
+        elif kind == VALUE:  # the documented value of an invalid input, no message
+            self.assertEqual(call(), status)
+            self.assertEqual(porebed.last_error(), "")
         else:
             with self.assertRaises(kind) as caught:
                 call()
             self.assertIn(needle, str(caught.exception))
 
-    def test_bad_pore_input_matrix(self):
-        survivor_bed = pore_lattice_bed()
-        survivor_centers = survivor_bed.centers.copy()
-        survivor = survivor_bed.permeability(options=_PORE_SMALL)
-        survivor_pressure = survivor.pores()["pressure"].copy()
-        for label, call, (kind, status, needle) in BAD_PORE_INPUTS:
+    def _run_group(self, group, table):
+        """Every row of `table`, each followed by the survivors' check (reported on its own, so
+        that a failing row does not hide harm done to the survivors, nor the other way round)."""
+        for label, call, (kind, status, needle) in table:
+            _matrix_summary[group] += 1
             with self.subTest(label):
                 self._check_case(kind, status, needle, call)
-                # an earlier bed and result are unharmed
-                np.testing.assert_array_equal(survivor_bed.centers, survivor_centers)
-                np.testing.assert_array_equal(survivor.pores()["pressure"], survivor_pressure)
-                _matrix_summary["pore"] += 1
-        gc.collect()
-        survivor.close()
-        survivor_bed.close()
+            with self.subTest(label + ": the survivors"):
+                self.survivors.check(self)
 
     def test_bad_input_matrix(self):
-        survivor = paper_gaussian()  # made before the matrix; must keep working throughout
-        reference = porebed.direct_properties(survivor, POROSITY)
-        reference_counts = survivor.counts
-        survivor_bed, survivor_centers, survivor_radii = small_bed()
-        survivor_ptm = _ptm_result()
-        survivor_tau = survivor_ptm.tau_map.copy()
-        for group, label, call, (kind, status, needle) in (
-                [("psd", *case) for case in BAD_INPUTS]
-                + [("bed", *case) for case in BAD_BED_INPUTS]
-                + [("ptm", *case) for case in BAD_PTM_INPUTS]):
-            with self.subTest(label):
-                self._check_case(kind, status, needle, call)
-                # the process, an earlier distribution and an earlier bed are unharmed
-                self.assertEqual(survivor.n_bins, 101)
-                np.testing.assert_array_equal(survivor.counts, reference_counts)
-                self.assertEqual(porebed.direct_properties(survivor, POROSITY), reference)
-                np.testing.assert_array_equal(survivor_bed.centers, survivor_centers)
-                np.testing.assert_array_equal(survivor_bed.radii, survivor_radii)
-                np.testing.assert_array_equal(survivor_ptm.paths()["tau"], survivor_tau)
-                _matrix_summary[group] += 1
-        gc.collect()
-        survivor.close()
-        survivor_bed.close()
-        survivor_ptm.close()
+        self._run_group("psd", BAD_INPUTS)
+
+    def test_bad_bed_input_matrix(self):
+        self._run_group("bed", BAD_BED_INPUTS)
+
+    def test_bad_ptm_input_matrix(self):
+        self._run_group("ptm", BAD_PTM_INPUTS)
+
+    def test_bad_pore_input_matrix(self):
+        self._run_group("pore", BAD_PORE_INPUTS)
+
+    def test_memory_limit_matrix(self):
+        try:
+            self._run_group("limits", BAD_LIMIT_INPUTS)
+        finally:
+            porebed.set_memory_limit(0)
+
+    def test_destroyed_handle_matrix(self):
+        # A destroyed handle is freed memory unless the library refuses it up front: first run
+        # the rows in a child process, so that a crash is reported here (naming the row) instead
+        # of killing this one, then - if the child survived - here, with every check.
+        child = subprocess.run(
+            [sys.executable, "-c", "import test_python_binding as t; t._probe_destroyed_handles()"],
+            cwd=os.path.dirname(os.path.abspath(__file__)), capture_output=True, text=True,
+            timeout=600)
+        if child.returncode != 0 or not child.stderr.rstrip().endswith("probe: done"):
+            _matrix_summary["crashes"] += 1
+            probes = [l for l in child.stderr.splitlines() if l.startswith("probe: ")]
+            self.fail("the destroyed-handle rows crash the process (exit status %d) at \"%s\"; "
+                      "they were not run in this process. Its stderr ends:\n%s"
+                      % (child.returncode, probes[-1][7:] if probes else "?",
+                         child.stderr[-1500:]))
+        self._run_group("destroyed", DESTROYED_INPUTS)
 
 
-_matrix_summary = {"psd": 0, "bed": 0, "ptm": 0, "pore": 0}
+_MATRIX_GROUPS = (("psd", "distributions, fits and closures"),
+                  ("bed", "beds and the Radius Expansion Method"),
+                  ("ptm", "geometric tortuosity"), ("pore", "permeability"),
+                  ("limits", "memory limit"), ("destroyed", "destroyed handles"))
+_matrix_summary = dict.fromkeys([group for group, _ in _MATRIX_GROUPS] + ["crashes"], 0)
 
 
 def tearDownModule():
     _BAD_FOLDER.cleanup()
-    # Every case ran in this process; had one crashed it, nothing would be printed.
-    cases = sum(_matrix_summary.values())
+    # Every case ran in this process (but those of a crashing child, counted as crashes); had
+    # one crashed it, nothing would be printed.
+    cases = sum(_matrix_summary[group] for group, _ in _MATRIX_GROUPS)
     if cases:
-        print("\npython bad-input matrix: %d cases (%d distributions, fits and closures, %d beds "
-              "and the Radius Expansion Method, %d geometric tortuosity, %d permeability), 0 "
-              "crashes" % (cases, _matrix_summary["psd"], _matrix_summary["bed"],
-                           _matrix_summary["ptm"], _matrix_summary["pore"]))
+        print("\npython bad-input matrix: %d cases (%s), %d crashes"
+              % (cases, ", ".join("%d %s" % (_matrix_summary[group], name)
+                                  for group, name in _MATRIX_GROUPS),
+                 _matrix_summary["crashes"]))
 
 
 if __name__ == "__main__":
