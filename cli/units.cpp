@@ -12,7 +12,7 @@ double parse_length(const std::string& text, const std::string& option) {
   const double value = std::strtod(begin, &end);
   if (end == begin)
     throw std::invalid_argument(option + ": '" + text + "' is not a length (e.g. 6.072mm or 0.006072)");
-  std::string unit(end);
+  std::string unit(end, static_cast<std::size_t>(text.c_str() + text.size() - end));  // the rest, also past a NUL
   while (!unit.empty() && std::isspace(static_cast<unsigned char>(unit.front()))) unit.erase(0, 1);
   double scale = 0;
   if (unit.empty() || unit == "m") scale = 1;

@@ -16,14 +16,22 @@ namespace {
 const double kPaperSigmasMm[] = {0.0001, 0.001, 0.01, 0.10, 0.15, 0.20, 0.25, 0.30, 0.35, 0.40, 0.45, 0.50, 0.55,
                                  0.60,   0.65,  0.70, 0.75, 0.80, 0.85, 0.90, 0.95, 1.00, 1.05, 1.10, 1.15};
 
+// A study is a list of REM runs of minutes to hours each: far more beds than any machine can pack
+// is a mistake in the description (e.g. three long lists), refused before the list is built.
+constexpr double kMaxBeds = 100000;
+
 [[noreturn]] void bad(const std::string& key, const std::string& rule) {
   throw std::invalid_argument("study: " + key + " " + rule);
 }
 
 double length(const nlohmann::json& v, const std::string& key) {
-  if (v.is_number()) return v.get<double>();
-  if (v.is_string()) return parse_length(v.get<std::string>(), key);
-  bad(key, "must be a length: a number in metres or a string with a unit such as \"0.1mm\"");
+  double metres = 0;
+  if (v.is_number()) metres = v.get<double>();
+  else if (v.is_string()) metres = parse_length(v.get<std::string>(), key);
+  else bad(key, "must be a length: a number in metres or a string with a unit such as \"0.1mm\"");
+  // strtod reads "inf" and "nan": no length of a study is either.
+  if (!std::isfinite(metres)) bad(key, "must be a finite length");
+  return metres;
 }
 
 std::vector<double> lengths(const nlohmann::json& v, const std::string& key) {
@@ -34,7 +42,7 @@ std::vector<double> lengths(const nlohmann::json& v, const std::string& key) {
 }
 
 double number(const nlohmann::json& v, const std::string& key) {
-  if (!v.is_number()) bad(key, "must be a number");
+  if (!v.is_number() || !std::isfinite(v.get<double>())) bad(key, "must be a number");
   return v.get<double>();
 }
 
@@ -56,6 +64,15 @@ std::string mm_text(double metres, int decimals) {
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, "%.*f", decimals, metres * 1e3);
   return buffer;
+}
+
+void require_bed_count(const StudyConfig& c) {
+  const double beds = static_cast<double>(c.expansion_factors.size()) * static_cast<double>(c.sigmas.size()) *
+                      static_cast<double>(c.seeds.size());
+  if (beds > kMaxBeds)
+    bad("sigmas/seeds/expansion_factors", "ask for " + std::to_string(static_cast<long long>(beds)) +
+                                              " beds (expansion_factors x sigmas x seeds); a study has at most " +
+                                              std::to_string(static_cast<long long>(kMaxBeds)));
 }
 
 }  // namespace
@@ -138,7 +155,12 @@ StudyConfig study_from_json(const nlohmann::json& j, StudyConfig c) {
   for (double k : c.expansion_factors)
     if (!(k > 0 && k < 0.1)) bad("expansion_factors", "must each be in (0, 0.1)");
   if (!(c.sigma_base > 0)) bad("sigma_base", "must be > 0");
+  // pb_fit_sensitivity() refuses sigma == sigma_base; found only after every bed has run.
+  for (double s : c.sensitivity_sigmas)
+    if (!(s >= 0 && s != c.sigma_base))
+      bad("sensitivity_sigmas", "must each be >= 0 and differ from sigma_base (" + mm_text(s, 6) + " mm given)");
   if (!(c.mu > 0 && c.rho > 0 && c.velocity > 0)) bad("closure", "mu, rho and velocity must be > 0");
+  require_bed_count(c);
   return c;
 }
 
@@ -148,7 +170,7 @@ StudyConfig load_study(const std::string& preset_or_file) {
   if (!in) throw std::invalid_argument("study: '" + preset_or_file + "' is neither a preset (quick, paper) nor a readable file");
   nlohmann::json j;
   try {
-    in >> j;
+    j = nlohmann::json::parse(in);  // strict: anything after the one JSON value is an error too
   } catch (const nlohmann::json::exception& e) {
     throw std::invalid_argument("study: " + preset_or_file + " is not valid JSON: " + e.what());
   }
@@ -185,6 +207,7 @@ std::string set_name(double k) {
 }
 
 std::vector<BedSpec> study_beds(const StudyConfig& c) {
+  require_bed_count(c);
   std::vector<BedSpec> beds;
   for (double k : c.expansion_factors)
     for (double sigma : c.sigmas)

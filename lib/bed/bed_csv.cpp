@@ -144,8 +144,10 @@ bool parse_container(const LineReader& in, std::string_view comment, Container& 
 }
 
 // The bounding box of the sphere surfaces becomes the container (PathFinder's volume, DESIGN.md
-// section 5); the spheres move with it because a Container starts at the origin.
-void infer_container(Bed& bed, BedCsvInfo& info) {
+// section 5); the spheres move with it because a Container starts at the origin. `where` is
+// "<path>:<line>: " for the error when that box is no container: a side that rounds to 0 (one
+// sphere far smaller than its coordinates) or overflows a double.
+void infer_container(Bed& bed, BedCsvInfo& info, const std::string& where) {
   std::vector<double>* coordinates[3] = {&bed.x, &bed.y, &bed.z};
   double* sizes[3] = {&bed.box.lx, &bed.box.ly, &bed.box.lz};
   double* origins[3] = {&info.origin_x, &info.origin_y, &info.origin_z};
@@ -156,8 +158,14 @@ void infer_container(Bed& bed, BedCsvInfo& info) {
       lo = std::min(lo, c[i] - bed.r[i]);
       hi = std::max(hi, c[i] + bed.r[i]);
     }
+    const double size = hi - lo;
+    if (!(std::isfinite(size) && size > 0))
+      throw Error(ErrorKind::Parse, where + "the bounding box of the spheres, the container of a file without a "
+                                            "'# container' line, is " + format_number(size) + " m along " + "xyz"[a] +
+                                            " (from " + format_number(lo) + " to " + format_number(hi) +
+                                            "); it must be finite and > 0");
     for (double& v : c) v -= lo;
-    *sizes[a] = hi - lo;
+    *sizes[a] = size;
     *origins[a] = lo;
   }
   bed.box.periodic_x = bed.box.periodic_y = false;
@@ -232,7 +240,7 @@ Bed read_bed_csv(const std::string& path, BedCsvInfo* info_out) {
   if (!has_container) {
     if (bed.size() == 0)
       throw Error(ErrorKind::Parse, where + "no spheres and no '# container' line, so there is no container");
-    infer_container(bed, info);
+    infer_container(bed, info, where);
   }
   if (info_out) *info_out = info;
   return bed;

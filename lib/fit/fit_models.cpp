@@ -101,7 +101,12 @@ void fit_one(ModelFit& m, const FitResult& r, const std::vector<double>& x,
   for (double p : m.params)
     if (!std::isfinite(p)) {
       m.status = ModelStatus::Degenerate;
-      m.note = "p3 = 0: the model reduces to a line and its printed form does not exist";
+      // M4/M5 with p3 = 0, or data so large or small that the printed form overflows (a cubic
+      // in x ~ 1e-8 with y ~ 1e300): either way the fit itself is fine for pb_fit_eval.
+      m.note = (m.model == 4 || m.model == 5) && m.internal[2] == 0
+                   ? "p3 = 0: the model reduces to a line and its printed form does not exist"
+                   : "the printed parameters overflow a double (x or y too large or too small for the printed "
+                     "form); pb_fit_eval evaluates the fit in its internal form";
     }
   if (m.status == ModelStatus::Ok && refined.covariance.empty())
     m.note = "the Jacobian is rank deficient: standard errors are undefined (NaN)";

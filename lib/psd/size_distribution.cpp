@@ -26,11 +26,12 @@ SizeDistribution::SizeDistribution(std::vector<double> diameters, std::vector<do
     total.add(counts_[i]);
   }
   total_count_ = total.value();
+  // First: an overflowing compensated sum is NaN, which is not "no particles".
+  if (!std::isfinite(total_count_))
+    throw Error(ErrorKind::NumericalFailure, "the total count overflows a double");
   if (!(total_count_ > 0))
     throw Error(ErrorKind::OutOfRange,
                 "the distribution has no particles; at least one count must be > 0");
-  if (!std::isfinite(total_count_))
-    throw Error(ErrorKind::NumericalFailure, "the total count overflows a double");
 }
 
 DistributionMoments SizeDistribution::moments() const {
@@ -52,6 +53,22 @@ DistributionMoments SizeDistribution::moments() const {
     second.add(counts_[i] * deviation * deviation);
   }
   m.sd = std::sqrt(second.value() / total_count_);
+  if (std::isfinite(m.mean) && std::isfinite(m.sd)) return m;
+
+  // count x diameter (or its square) overflowed a double, although the moments lie between d_min
+  // and d_max: again with weights count/total <= 1 and diameters in units of a power of two near
+  // d_max, so that every term stays <= 4. (Only then: the usual case keeps its digits.)
+  const double scale = std::ldexp(1.0, std::ilogb(m.d_max));
+  CompensatedSum scaled_first, scaled_second;
+  for (std::size_t i = 0; i < diameters_.size(); ++i)
+    if (counts_[i] > 0) scaled_first.add(counts_[i] / total_count_ * (diameters_[i] / scale));
+  const double mean = scaled_first.value();
+  for (std::size_t i = 0; i < diameters_.size(); ++i) {
+    const double deviation = diameters_[i] / scale - mean;
+    scaled_second.add(counts_[i] / total_count_ * deviation * deviation);
+  }
+  m.mean = mean * scale;
+  m.sd = std::sqrt(scaled_second.value()) * scale;
   return m;
 }
 
