@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.20)
-project(porebed VERSION 0.1.0 LANGUAGES C CXX
+project(porebed VERSION 0.2.0 LANGUAGES C CXX
         DESCRIPTION "Particle size distribution to packed-bed parameters for CFD (C ABI)")
 
 # ABI number = SOVERSION; bump it (and only then) when the C ABI changes incompatibly.
@@ -9,6 +9,8 @@ option(PB_WITH_PYTHON  "Build the Python module (SWIG + numpy.i)" ON)
 option(PB_WITH_FORTRAN "Build the Fortran module (ISO_C_BINDING)" ON)
 option(PB_WITH_MPI     "Build the MPI study driver" OFF)
 option(PB_SANITIZE     "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(PB_TSAN         "Build everything with ThreadSanitizer (clang + LLVM OpenMP/Archer; scripts/test --tsan)" OFF)
+option(PB_FUZZ         "Build the libFuzzer targets (clang only)" OFF)
 option(PB_BUILD_TESTS  "Build the test suite" ON)
 option(PB_BUILD_BENCH  "Build the benchmarks" ON)
 
@@ -31,6 +33,26 @@ list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 
 if(PB_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+# ThreadSanitizer: use clang with LLVM's OpenMP (libomp), whose Archer tool tells TSan about
+# OpenMP's barriers and tasks; GCC's libgomp is not instrumented and gives false reports.
+if(PB_TSAN)
+  if(PB_SANITIZE)
+    message(FATAL_ERROR "PB_TSAN and PB_SANITIZE cannot be combined (use two build directories)")
+  endif()
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+endif()
+
+# libFuzzer (scripts/fuzz, tests/fuzz): everything carries the fuzzer's coverage instrumentation
+# and ASan + UBSan; only the fuzz targets link libFuzzer itself (-fsanitize=fuzzer).
+if(PB_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "PB_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
                       -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()

@@ -35,11 +35,14 @@ add_executable(porebed_capi_tests
   capi/test_rem_api.cpp
   capi/test_ptm_api.cpp
   capi/test_pore_api.cpp
+  capi/test_concurrency.cpp
+  capi/test_bad_input_matrix.cpp
 )
 target_link_libraries(porebed_capi_tests PRIVATE porebed GTest::gtest_main)
 target_compile_definitions(porebed_capi_tests PRIVATE
   PB_PAPER_JSON="${PROJECT_SOURCE_DIR}/tests/data/paper-published.json"
-  PB_PORE_SUMMARY_LIST="${PROJECT_SOURCE_DIR}/capi/lists/pore_summary.txt")
+  PB_PORE_SUMMARY_LIST="${PROJECT_SOURCE_DIR}/capi/lists/pore_summary.txt"
+  PB_SYMBOLS_FILE="${PROJECT_SOURCE_DIR}/capi/porebed.symbols")
 target_link_libraries(porebed_capi_tests PRIVATE nlohmann_json::nlohmann_json)
 gtest_discover_tests(porebed_capi_tests DISCOVERY_TIMEOUT 60)
 
@@ -50,3 +53,8 @@ add_subdirectory(bindings/python)
 add_subdirectory(bindings/fortran)
 add_subdirectory(bindings/julia)
 add_subdirectory(install)
+add_subdirectory(abi)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)  # (guard while it is being written)
+  add_subdirectory(fuzz)
+endif()
+add_subdirectory(valgrind)
