@@ -39,11 +39,13 @@ DistributionMoments SizeDistribution::moments() const {
   CompensatedSum first;
   m.d_min = std::numeric_limits<double>::infinity();
   m.d_max = -m.d_min;
+  double c_max = 0;
   for (std::size_t i = 0; i < diameters_.size(); ++i) {
     if (counts_[i] <= 0) continue;
     first.add(counts_[i] * diameters_[i]);
     m.d_min = std::fmin(m.d_min, diameters_[i]);
     m.d_max = std::fmax(m.d_max, diameters_[i]);
+    c_max = std::fmax(c_max, counts_[i]);
   }
   m.mean = first.value() / total_count_;
   // Second pass about the mean: no cancellation for narrow distributions (sigma = 1e-7 m).
@@ -53,11 +55,12 @@ DistributionMoments SizeDistribution::moments() const {
     second.add(counts_[i] * deviation * deviation);
   }
   m.sd = std::sqrt(second.value() / total_count_);
-  if (std::isfinite(m.mean) && std::isfinite(m.sd)) return m;
+  if (std::isfinite(m.mean) && std::isfinite(m.sd) && c_max * m.d_min > 1e-250) return m;
 
-  // count x diameter (or its square) overflowed a double, although the moments lie between d_min
-  // and d_max: again with weights count/total <= 1 and diameters in units of a power of two near
-  // d_max, so that every term stays <= 4. (Only then: the usual case keeps its digits.)
+  // count x diameter (or its square) overflowed a double, or may have underflowed into the
+  // denormals (counts like 1e-310 are valid expected counts), although the moments lie between
+  // d_min and d_max: again with weights count/total <= 1 and diameters in units of a power of two
+  // near d_max, so that every term stays <= 4. (Only then: the usual case keeps its digits.)
   const double scale = std::ldexp(1.0, std::ilogb(m.d_max));
   CompensatedSum scaled_first, scaled_second;
   for (std::size_t i = 0; i < diameters_.size(); ++i)

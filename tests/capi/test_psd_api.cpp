@@ -121,7 +121,7 @@ TEST_F(PsdApi, NullHandlesAndSmallBuffers) {
   double buffer[5];
   expect_failure(pb_psd_get_diameters(psd_, 5, buffer), PB_ERR_BUFFER_TOO_SMALL, "capacity");
   expect_failure(pb_psd_get_counts(psd_, -1, buffer), PB_ERR_BUFFER_TOO_SMALL, "capacity");
-  expect_failure(pb_psd_get_counts(psd_, 101, nullptr), PB_ERR_NULL_POINTER, "output array");
+  expect_failure(pb_psd_get_counts(psd_, 101, nullptr), PB_ERR_NULL_POINTER, "counts is NULL");
   expect_failure(pb_psd_get_diameters(nullptr, 5, buffer), PB_ERR_NULL_POINTER, "psd");
   expect_failure(pb_psd_info(nullptr, nullptr, nullptr, nullptr), PB_ERR_NULL_POINTER, "psd");
   expect_failure(pb_psd_moments(nullptr, nullptr, nullptr, nullptr, nullptr), PB_ERR_NULL_POINTER, "psd");
