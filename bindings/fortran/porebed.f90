@@ -3566,14 +3566,12 @@ contains
   subroutine pb_ptm_result_get_paths(result, status, path_id, tau, length, steps, triangles, &
                                      start_points, end_points, ierr)
     type(pb_ptm_result), intent(in) :: result
-    ! contiguous: a strided section is copied in and out by the caller. Without it gfortran
-    ! packs here and tests an absent array's (undefined) stride, which memcheck reports.
-    integer(c_int32_t), intent(inout), optional, contiguous :: status(:)
-    integer(c_int64_t), intent(inout), optional, contiguous :: path_id(:)
-    real(c_double), intent(inout), optional, contiguous :: tau(:), length(:)
-    integer(c_int64_t), intent(inout), optional, contiguous :: steps(:)
-    integer(c_int64_t), intent(inout), optional, contiguous :: triangles(:, :)
-    real(c_double), intent(inout), optional, contiguous :: start_points(:, :), end_points(:, :)
+    integer(c_int32_t), intent(inout), optional :: status(:)
+    integer(c_int64_t), intent(inout), optional :: path_id(:)
+    real(c_double), intent(inout), optional :: tau(:), length(:)
+    integer(c_int64_t), intent(inout), optional :: steps(:)
+    integer(c_int64_t), intent(inout), optional :: triangles(:, :)
+    real(c_double), intent(inout), optional :: start_points(:, :), end_points(:, :)
     integer(c_int32_t), intent(out) :: ierr
     integer(c_int64_t) :: capacity, n, distinct
     integer(c_int32_t) :: nx, ny, has
@@ -4040,10 +4038,9 @@ contains
   !>                      calling C, message "")
   subroutine pb_pore_result_get_pores(result, centres, fluid_volume, pressure, boundary, ierr)
     type(pb_pore_result), intent(in) :: result
-    ! contiguous: as in pb_ptm_result_get_paths (gfortran's pack test of an absent array).
-    real(c_double), intent(inout), optional, contiguous :: centres(:, :)
-    real(c_double), intent(inout), optional, contiguous :: fluid_volume(:), pressure(:)
-    integer(c_int32_t), intent(inout), optional, contiguous :: boundary(:)
+    real(c_double), intent(inout), optional :: centres(:, :)
+    real(c_double), intent(inout), optional :: fluid_volume(:), pressure(:)
+    integer(c_int32_t), intent(inout), optional :: boundary(:)
     integer(c_int32_t), intent(out) :: ierr
     integer(c_int64_t) :: capacity
 
@@ -4085,10 +4082,9 @@ contains
   subroutine pb_pore_result_get_throats(result, pores, fluid_area, hydraulic_radius, &
                                         conductance, flux, ierr)
     type(pb_pore_result), intent(in) :: result
-    ! contiguous: as in pb_ptm_result_get_paths (gfortran's pack test of an absent array).
-    integer(c_int64_t), intent(inout), optional, contiguous :: pores(:, :)
-    real(c_double), intent(inout), optional, contiguous :: fluid_area(:), hydraulic_radius(:)
-    real(c_double), intent(inout), optional, contiguous :: conductance(:), flux(:)
+    integer(c_int64_t), intent(inout), optional :: pores(:, :)
+    real(c_double), intent(inout), optional :: fluid_area(:), hydraulic_radius(:)
+    real(c_double), intent(inout), optional :: conductance(:), flux(:)
     integer(c_int32_t), intent(out) :: ierr
     integer(c_int64_t) :: capacity, n_pores, m
     integer(c_int32_t) :: axis, nx, ny

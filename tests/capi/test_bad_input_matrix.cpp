@@ -45,7 +45,9 @@ constexpr int32_t kI32Max = std::numeric_limits<int32_t>::max();
 // What a row's call returns when the function gave its documented "bad argument" value instead
 // of a status: NULL from a key/name/note getter, 0 from pb_model_param_count, the
 // "PB_UNKNOWN_STATUS" text from pb_status_name. Not a pb_status the library can return.
-constexpr pb_status kSentinel = static_cast<pb_status>(-1000);
+// 127: the largest value the enum can hold without undefined behaviour (its values fit in 7 bits;
+// UBSan checks loads), and one the library never returns.
+constexpr pb_status kSentinel = static_cast<pb_status>(127);
 
 // Caller buffers are filled with this before a failing call and must still hold it afterwards
 // ("a capacity below the size ... writes nothing"; results "are written only on success").
