@@ -3790,7 +3790,9 @@ contains
   !> edge tetrahedra, as YADE), "merge_distance" [mean radii] (pores closer are one pore),
   !> "interior_fraction", "core_band" [largest diameters],
   !> "tolerance", "max_iterations" (0 = 20 x pores), "tau_nx", "tau_ny" (the shortest-path tau
-  !> map, 100 x 100 by default, both 0 for none), "margin" [m], "threads" (0 = OpenMP default).
+  !> map, 100 x 100 by default, both 0 for none), "margin" [m], "slip_walls" (1, the default:
+  !> the box walls are slip mirror planes, as YADE FlowEngine's; 0: no-slip, the wall faces are
+  !> wetted surface), "threads" (0 = OpenMP default).
   !> Whole-number and 0/1 options take a whole real value.
   !> @param options  the options
   !> @param key      the option's key; trailing blanks are ignored

@@ -218,7 +218,10 @@ std::string section(const Input& in, const std::string& heading) {
        "walls, DESIGN.md section 14) against the permeability K<sub>closure</sub> = 1/A each closure predicts with "
        "the bed's own porosity \u03c6, Sauter diameter d<sub>32</sub> = 6/S<sub>0,Carman</sub> (both of the "
        "pore summary) and, for the paper's form, the bed's PTM \u03c4\u0304. A ratio K/K<sub>closure</sub> above 1: "
-       "the closure predicts too small a permeability (too large a pressure drop).</p>";
+       "the closure predicts too small a permeability (too large a pressure drop). The box walls are slip planes "
+       "(YADE FlowEngine's default; pore option slip_walls): in a small walled box the looser packing along the "
+       "walls raises K above the bulk value, no-slip walls lower it, and the two close in on each other as the box "
+       "grows; K<sub>core</sub>, away from the walls, is listed per bed (docs/pore.md).</p>";
 
   // Figure: K / K_closure against sigma, per closure and set, with the line at 1.
   svg::Chart ch;

@@ -147,8 +147,9 @@ struct Side {
   double volume = 0, solid_volume = 0, solid_surface = 0;
 };
 
+// `slip_walls`: wall faces are mirror planes, not wetted surface (see PoreOptions::slip_walls).
 Side pyramid_side(const Frame& fr, const Polygon& poly, const Vec3& origin, const Vec3& unit_normal,
-                  const Vec3& centre, const Vec3& reference) {
+                  const Vec3& centre, const Vec3& reference, bool slip_walls) {
   Side s;
   const double hc = (centre - origin).dot(unit_normal);
   const double hr = (reference - origin).dot(unit_normal);
@@ -166,8 +167,8 @@ Side pyramid_side(const Frame& fr, const Polygon& poly, const Vec3& origin, cons
       s.solid_surface += sign * piece.surface;
     }
   }
-  for (int e = 0; e < poly.n; ++e) {  // wall faces of the pyramid: solid, no-slip surface
-    if (poly.wall_edge[e] < 0) continue;
+  for (int e = 0; e < poly.n; ++e) {  // wall faces of the pyramid: solid surface if no-slip
+    if (poly.wall_edge[e] < 0 || slip_walls) continue;
     const Vec3& a = poly.v[e];
     const Vec3& b = poly.v[(e + 1) % poly.n];
     s.solid_surface += sign * 0.5 * (a - centre).cross(b - centre).norm();
@@ -178,7 +179,8 @@ Side pyramid_side(const Frame& fr, const Polygon& poly, const Vec3& origin, cons
 // The region between the two pore centres as the union, over the facet polygon's edges (a, b),
 // of the tetrahedra (a, b, c0, c1): the double cone around the dual edge that YADE's FlowEngine
 // uses (Chareyre et al. 2012). Returns fluid volume and solid surface.
-Side edge_tetrahedra_region(const Frame& fr, const Polygon& poly, const Vec3& normal, const Vec3& c0, const Vec3& c1) {
+Side edge_tetrahedra_region(const Frame& fr, const Polygon& poly, const Vec3& normal, const Vec3& c0, const Vec3& c1,
+                            bool slip_walls) {
   Side s;
   const double area = 0.5 * polygon_normal(poly).norm();
   s.volume = area * std::abs(normal.dot(c1 - c0)) / 3;
@@ -196,7 +198,7 @@ Side edge_tetrahedra_region(const Frame& fr, const Polygon& poly, const Vec3& no
       s.solid_volume += piece.volume;
       s.solid_surface += piece.surface;
     }
-    if (poly.wall_edge[e] >= 0)  // the flat tetrahedron on the wall: its shadow is wall surface
+    if (poly.wall_edge[e] >= 0 && !slip_walls)  // the flat tetrahedron on the wall: wall surface
       s.solid_surface += 0.5 * (c1 - c0).cross(b - a).norm();
   }
   return s;
@@ -206,7 +208,7 @@ struct FacetArea {
   double fluid_area = 0, wetted_perimeter = 0;
 };
 
-FacetArea facet_area(const Frame& fr, const Polygon& poly) {
+FacetArea facet_area(const Frame& fr, const Polygon& poly, bool slip_walls) {
   FacetArea f;
   double solid = 0;
   for (int i = 0; i < poly.n; ++i) {
@@ -219,7 +221,7 @@ FacetArea facet_area(const Frame& fr, const Polygon& poly) {
     }
   }
   for (int e = 0; e < poly.n; ++e) {
-    if (poly.wall_edge[e] < 0) continue;
+    if (poly.wall_edge[e] < 0 || slip_walls) continue;
     const Vec3& a = poly.v[e];
     const Vec3& b = poly.v[(e + 1) % poly.n];
     double covered = 0;  // wall in contact with (or cut by) a sphere is not wetted
@@ -310,7 +312,8 @@ NetworkGeometry network_geometry(const Bed& bed, const Triangulation& t, const P
       if (h0 != h1) u = std::clamp(h0 / (h0 - h1), 0.0, 1.0);
       th.centre = c0 + u * (c1 - c0);
     }
-    const FacetArea fa = facet_area(fr, poly);
+    const bool slip = options.slip_walls != 0;
+    const FacetArea fa = facet_area(fr, poly, slip);
     th.fluid_area = fa.fluid_area;
     th.wetted_perimeter = fa.wetted_perimeter;
     const double throat_radius = fa.wetted_perimeter > 0 ? fa.fluid_area / fa.wetted_perimeter : 0;
@@ -320,12 +323,12 @@ NetworkGeometry network_geometry(const Bed& bed, const Triangulation& t, const P
     }
     Side& a = sides[static_cast<std::size_t>(2 * k)];
     Side& b = sides[static_cast<std::size_t>(2 * k + 1)];
-    a = pyramid_side(fr, poly, origin, normal, c0, reference[static_cast<std::size_t>(s.cell)]);
-    b = pyramid_side(fr, poly, origin, normal, c1, reference[static_cast<std::size_t>(other)]);
+    a = pyramid_side(fr, poly, origin, normal, c0, reference[static_cast<std::size_t>(s.cell)], slip);
+    b = pyramid_side(fr, poly, origin, normal, c1, reference[static_cast<std::size_t>(other)], slip);
     if (options.hydraulic_radius == HydraulicRadius::Throat) {
       th.hydraulic_radius = throat_radius;
     } else if (options.hydraulic_radius == HydraulicRadius::EdgeTetrahedra) {
-      const Side region = edge_tetrahedra_region(fr, poly, normal, c0, c1);
+      const Side region = edge_tetrahedra_region(fr, poly, normal, c0, c1, slip);
       const double fluid = region.volume - region.solid_volume;
       if (fluid > 0 && region.solid_surface > 0) {
         th.hydraulic_radius = fluid / region.solid_surface;

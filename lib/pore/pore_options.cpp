@@ -27,6 +27,9 @@ const OptionTable<PoreOptions>& table() {
           {"tau_ny", option_field(&O::tau_ny, 0, 10000, "0..10000 (0 with tau_nx = 0: no tau map)")},
           {"margin", option_field(&O::margin, 0, 1e9, "a length >= 0 m")},
           {"threads", option_field(&O::threads, 0, 1024, "0..1024 (0 = OpenMP default)")},
+          {"slip_walls", option_field(&O::slip_walls, 0, 1,
+                                      "0 (no-slip walls: wall faces are wetted surface) or 1 (slip walls, "
+                                      "the default, as YADE's FlowEngine)")},
       });
   return options;
 }

@@ -32,6 +32,10 @@ struct PoreOptions {
                                    // tau map on the inlet face (0 and 0: no map)
   double margin = 0;               // "margin" [m]: start cells keep this far from the lateral walls
   int threads = 0;                 // "threads": 0 = OpenMP default
+  int slip_walls = 1;              // "slip_walls": 1 = the box walls are slip (mirror) planes, not
+                                   // wetted surface - YADE FlowEngine's default (slipBoundary),
+                                   // a finite sample standing for the unbounded bed; 0 = no-slip:
+                                   // the wall faces count as solid surface in R_h and P
 };
 
 // Sets `key` to `value` with range checks; pb::Error naming the key and its range otherwise.

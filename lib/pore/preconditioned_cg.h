@@ -15,7 +15,8 @@
 namespace pb::pore {
 
 struct CgOutcome {
-  std::int64_t iterations = 0;
+  std::int64_t iterations = 0;  // updates of x; Eigen's count, plus the converging update that
+                                // Eigen leaves uncounted (an exact preconditioner gives 1, not 0)
   double relative_residual = 0;  // |b - A x| / |b|
   bool converged = false;
 };
@@ -51,6 +52,7 @@ CgOutcome preconditioned_cg(const Eigen::SparseMatrix<double>& A, const Precondi
     residual_norm2 = residual.squaredNorm();
     if (residual_norm2 < threshold) {
       out.converged = true;
+      ++i;
       break;
     }
     z = precond.solve(residual);

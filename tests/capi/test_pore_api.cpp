@@ -145,7 +145,8 @@ TEST(PoreApi, OptionsHaveTheDocumentedDefaultsAndKeys) {
   const std::vector<std::pair<const char*, double>> defaults = {
       {"core_band", 2},      {"hydraulic_radius", 0}, {"interior_fraction", 0.1},
       {"margin", 0},         {"max_iterations", 0},   {"merge_distance", 0.01},
-      {"tau_nx", 100},       {"tau_ny", 100},         {"threads", 0},
+      {"slip_walls", 1},     {"tau_nx", 100},         {"tau_ny", 100},
+      {"threads", 0},
       {"tolerance", 1e-8}};
   ASSERT_EQ(pb_pore_option_count(), static_cast<int32_t>(defaults.size()));
   for (std::size_t k = 0; k < defaults.size(); ++k) {
@@ -238,7 +239,7 @@ TEST(PoreApi, OptionsRejectUnknownKeysAndNullPointers) {
   EXPECT_TRUE(contains(message, "pb_pore_options_set")) << message;
   EXPECT_TRUE(contains(message, "\"no_such_key\" is not a pore-network option")) << message;
   EXPECT_TRUE(contains(message, "known: core_band, hydraulic_radius, interior_fraction, margin, max_iterations, "
-                                "merge_distance, tau_nx, tau_ny, threads, tolerance"))
+                                "merge_distance, slip_walls, tau_nx, tau_ny, threads, tolerance"))
       << message;
   double value = 0;
   EXPECT_EQ(pb_pore_options_get(o, "axis", &value), PB_ERR_INVALID_ARGUMENT);  // the axis is an argument

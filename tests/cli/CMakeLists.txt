@@ -8,3 +8,7 @@ add_test(NAME cli_tortuosity
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_tortuosity.py $<TARGET_FILE:porebed_cli>)
 add_test(NAME cli_permeability
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_permeability.py $<TARGET_FILE:porebed_cli>)
+# Issue 7's K / Ergun band on two generated 10 000-sphere REM beds (about 1 min; not in the
+# sanitizer stage, see scripts/test).
+add_test(NAME pore_rem_beds
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_pore_rem_beds.py $<TARGET_FILE:porebed_cli>)

@@ -23,22 +23,30 @@ double zick_homsy_permeability(double a, double c, double K) { return 2 * a * a 
 
 PermeabilityResult run(const Bed& bed, PoreOptions o = {}, int axis = 2) { return permeability(bed, axis, o, nullptr); }
 
-TEST(PoreNetwork, SimpleCubicMatchesZickHomsy) {
+// The touching simple-cubic lattice of the Zick & Homsy checks: 8 x 8 x 12 spheres of radius a.
+constexpr double kLatticeRadius = 1e-3;
+Bed touching_simple_cubic() {
   const int n[3] = {8, 8, 12};
-  const double a = 1e-3;
-  const Bed bed = test::simple_cubic(n, a, 1e-4);
+  return test::simple_cubic(n, kLatticeRadius, 1e-4);
+}
+
+// Core band 1.5 d = 3 a puts the band's edge between two channels of the lattice (channels sit
+// at even multiples of a), so the core area is exactly the area its channels drain.
+PoreOptions lattice_options() {
   PoreOptions o;
-  // Core band 1.5 d = 3 a puts the band's edge between two channels of the lattice (channels
-  // sit at even multiples of a), so the core area is exactly the area its channels drain.
   o.core_band = 1.5;
-  const auto r = run(bed, o);
+  return o;
+}
+
+TEST(PoreNetwork, SimpleCubicMatchesZickHomsy) {
+  const double a = kLatticeRadius;
+  const Bed bed = touching_simple_cubic();
+  const auto r = run(bed, lattice_options());
   const auto& s = r.summary;
   // Z&H Table 2, simple cubic, touching spheres c = pi/6: K = 42.1 (k = 0.01008 a^2). The
-  // network reads 0.97 of it in the core (YADE's FlowEngine 0.945: the pore-network bias); the
-  // whole box reads less because the no-slip lateral walls leave half-channels at the faces.
+  // network reads 0.97 of it in the core (YADE's FlowEngine 0.945: the pore-network bias).
   const double k_zh = zick_homsy_permeability(a, kPi / 6, 42.1);
   EXPECT_NEAR(s.K_core / k_zh, 1.0, 0.10);
-  EXPECT_LT(s.K, s.K_core);
   // Interior gradient: the lattice's pressure is linear, so both permeabilities agree.
   EXPECT_NEAR(s.K_interior / s.K, 1.0, 1e-3);
   // Flux is conserved: core + near-wall flux across the mid plane equals the inlet flux.
@@ -47,6 +55,23 @@ TEST(PoreNetwork, SimpleCubicMatchesZickHomsy) {
   // The pore polytopes tile the box: fluid volume = box - spheres (touching spheres, no overlap).
   EXPECT_NEAR(s.fluid_volume_error, 0.0, 1e-7);
   EXPECT_EQ(s.hidden_spheres, 0);
+}
+
+// Slip walls (the default) are mirror planes: the lattice's half-channels along the faces are
+// exact halves of an interior channel (half the area, the same R_h), the quarter-channels along
+// the edges quarters, so the whole box reads what its core reads. No-slip walls add the wall
+// faces to the wetted surface and the half-channels carry far less.
+TEST(PoreNetwork, SimpleCubicSlipWallsActAsMirrors) {
+  const Bed bed = touching_simple_cubic();
+  PoreOptions o = lattice_options();
+  ASSERT_EQ(o.slip_walls, 1);
+  const auto slip = run(bed, o).summary;
+  EXPECT_NEAR(slip.K / slip.K_core, 1.0, 0.02);
+  o.slip_walls = 0;
+  const auto no_slip = run(bed, o).summary;
+  EXPECT_LT(no_slip.K / no_slip.K_core, 0.9);
+  // The core is far from the walls either way.
+  EXPECT_NEAR(no_slip.K_core / slip.K_core, 1.0, 0.01);
 }
 
 TEST(PoreNetwork, SimpleCubicShortestPathIsStraight) {
@@ -202,8 +227,8 @@ TEST(PoreNetwork, CancelThroughProgress) {
 }
 
 TEST(PoreNetwork, CancelDuringThePressureSolve) {
-  // The solve polls the callback every 16 CG iterations, so a cancel request is honoured inside
-  // it rather than after it (it is most of a run).
+  // The solve polls the callback every CG iteration, so a cancel request is honoured inside it
+  // rather than after it.
   const double size[3] = {12e-3, 12e-3, 24e-3};
   const Bed bed = test::random_loose_bed(1500, 1e-3, 0.3, size);
   int solve_calls = 0;
@@ -227,7 +252,7 @@ TEST(PoreNetwork, CancelDuringThePressureSolve) {
 }
 
 TEST(PoreNetwork, InterruptibleCgGivesEigensIteratesBitForBit) {
-  // preconditioned_cg() claims Eigen's ConjugateGradient iteration verbatim: same x, same count.
+  // preconditioned_cg() claims Eigen's ConjugateGradient iteration verbatim: same x, same residual; its count includes the converging update.
   // A network-like SPD matrix: a weighted graph Laplacian plus a small diagonal shift.
   const int m = 400;
   std::vector<Eigen::Triplet<double>> t;
@@ -260,10 +285,11 @@ TEST(PoreNetwork, InterruptibleCgGivesEigensIteratesBitForBit) {
   int polls = 0;
   const CgOutcome out = preconditioned_cg(A, ic, b, x, 1e-10, 1000, 2, [&](std::int64_t, double) { ++polls; });
   ASSERT_TRUE(out.converged);
-  EXPECT_EQ(out.iterations, eigen_cg.iterations());
+  // Eigen does not count the update that converges; preconditioned_cg() does.
+  EXPECT_EQ(out.iterations, eigen_cg.iterations() + 1);
   EXPECT_EQ(out.relative_residual, eigen_cg.error());
   EXPECT_GT(out.iterations, 4);
-  EXPECT_EQ(polls, out.iterations / 2);
+  EXPECT_EQ(polls, (out.iterations - 1) / 2);  // not after the converging update
   for (int i = 0; i < m; ++i) ASSERT_EQ(x[i], expected[i]) << i;
 }
 

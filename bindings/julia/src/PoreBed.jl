@@ -2665,6 +2665,7 @@ and `options["tolerance"] = 1e-12`. An unknown key or a value out of range throw
 | `max_iterations` | 1 | 0 | iteration budget, 0 = 20 × pores |
 | `tau_nx`, `tau_ny` | 1 | 100, 100 | start cells of the shortest-path tau map on the inlet wall, each 0..10000, both 0 for no map |
 | `margin` | m | 0 | start cells keep this far from the lateral walls |
+| `slip_walls` | 1 | 1 | 1: the box walls are slip (mirror) planes, not wetted surface, as YADE FlowEngine's default; 0: no-slip, the wall faces count as solid surface |
 | `threads` | 1 | 0 | OpenMP threads, 0 = OpenMP's default; the results are the same for any count |
 
 [`pore_option_keys`](@ref) and [`pore_option_defaults`](@ref) list the running library's keys and

@@ -54,8 +54,8 @@ def pore_summary_units():
 
 def pore_option_keys():
     """Keys of the options of permeability(), e.g. ("core_band", "hydraulic_radius",
-    "interior_fraction", "margin", "max_iterations", "merge_distance", "tau_nx", "tau_ny",
-    "threads", "tolerance") (pb_pore_option_count, pb_pore_option_key)."""
+    "interior_fraction", "margin", "max_iterations", "merge_distance", "slip_walls", "tau_nx",
+    "tau_ny", "threads", "tolerance") (pb_pore_option_count, pb_pore_option_key)."""
     return _OPTION_KEYS
 
 
@@ -104,6 +104,8 @@ def permeability(bed, axis="z", options=None, progress=None):
             (pores closer are one pore; 0.01), "interior_fraction" (0.1), "core_band"
             [largest diameters] (2), "tolerance" (1e-8), "max_iterations" (0 = 20 x pores),
             "tau_nx", "tau_ny" (100, 100; both 0 for no tau map), "margin" [m] (0),
+            "slip_walls" (1: the box walls are slip mirror planes, as YADE FlowEngine's
+            default; 0: no-slip, the wall faces are wetted surface; default 1),
             "threads" (0 = OpenMP default).
         progress: None, or a callable progress(fraction: float in [0, 1], stage: str,
             "triangulation", "geometry", "solve", "shortest paths" or "done") called now and

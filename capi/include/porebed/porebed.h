@@ -1149,6 +1149,10 @@ PB_API void pb_pore_options_destroy(pb_pore_options* options);
  * - "tau_nx", "tau_ny": start cells of the shortest-path tau map on the inlet face, each
  *   0..10000, both 0 for no map (100, 100).
  * - "margin" [m]: start cells keep this far from the lateral walls (0).
+ * - "slip_walls": 1 = the box walls are slip (mirror) planes, not wetted surface, as in YADE
+ *   FlowEngine's default (slipBoundary): the finite sample stands for the unbounded bed; 0 =
+ *   no-slip walls, whose faces count as solid surface in R_h and P (1). The two bracket the
+ *   bulk value on walled random beds (docs/pore.md).
  * - "threads": 0 = OpenMP's count (0).
  * An unknown key or a value out of range gives a status naming the key and its range.
  */
