@@ -19,6 +19,7 @@ add_executable(porebed_unit_tests
   unit/test_indirect_properties.cpp
   unit/test_ptm.cpp
   unit/test_pore_network.cpp
+  unit/test_aggregation_amg.cpp
   unit/test_sphere_clipping.cpp
 )
 target_link_libraries(porebed_unit_tests PRIVATE porebed_core GTest::gtest_main)

@@ -1,14 +1,14 @@
 // Pressure solve of the pore network (see the header).
 // Eigen's OpenMP product kernels enter a parallel region in every iteration, which costs more
-// than it saves (the preconditioner's triangular solves are serial anyway) and collapses on a
-// loaded machine; this solve stays single-threaded. Defined before any Eigen header.
+// than it saves (the multigrid smoother is serial anyway) and collapses on a loaded machine;
+// this solve stays single-threaded. Defined before any Eigen header.
 #define EIGEN_DONT_PARALLELIZE
 
 #include "pore/network_solve.h"
+#include "pore/aggregation_amg.h"
 #include "pore/preconditioned_cg.h"
 
 #include <Eigen/Cholesky>
-#include <Eigen/IterativeLinearSolvers>  // IncompleteCholesky
 #include <Eigen/SparseCore>
 #include <algorithm>
 #include <array>
@@ -187,9 +187,8 @@ FlowSolution solve_flow(const NetworkGeometry& g, int axis, double length, const
 
   // Unknowns: connected interior groups, numbered at their root.
   // They are numbered slab by slab along the flow axis (slabs about two pore spacings thick,
-  // rows across them): a banded order in which the incomplete Cholesky factor is a good
-  // preconditioner without a fill-reducing permutation, which would cost a vector permutation
-  // per iteration, and in which the matrix is traversed with good locality.
+  // rows across them): an order in which the matrix is traversed with good locality and the
+  // multigrid's greedy aggregation (in row order) grows compact aggregates.
   std::vector<std::int64_t> order;
   for (std::size_t p = 0; p < n; ++p)
     if (s.group[p] == static_cast<std::int64_t>(p) && group_boundary[p] == kInterior && connected[p])
@@ -250,10 +249,11 @@ FlowSolution solve_flow(const NetworkGeometry& g, int axis, double length, const
     Eigen::SparseMatrix<double> A(m, m);
     A.setFromTriplets(triplets.begin(), triplets.end());
     {
-    Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::NaturalOrdering<int>> preconditioner;
+    // Smoothed-aggregation multigrid: the iteration count stays about the same whatever the
+    // size of the network (incomplete Cholesky needed 642 iterations at 6e4 unknowns and 1213 at
+    // 6e5), so the solve time grows about linearly (docs/pore.md, Performance).
+    AggregationAmg preconditioner;
     preconditioner.compute(A);
-    if (preconditioner.info() != Eigen::Success)
-      throw Error(ErrorKind::NumericalFailure, "pore network: the incomplete-Cholesky preconditioner failed");
     const std::int64_t max_iterations =
         options.max_iterations > 0 ? options.max_iterations : std::min<std::int64_t>(20 * m, 2'000'000'000);
     // Start from the linear profile between the walls' pressures: fewer iterations, and the same
@@ -262,10 +262,11 @@ FlowSolution solve_flow(const NetworkGeometry& g, int axis, double length, const
     for (std::size_t p = 0; p < n; ++p)
       if (unknown[p] >= 0) x0[unknown[p]] = std::clamp(1 - g.pores[p].centre[axis] / length, 0.0, 1.0);
     Eigen::VectorXd x = x0;
-    // Polled every 16 iterations (~1 ms on 10 000 spheres): the caller's progress and cancel
-    // check, with the digits of the residual gained so far as the fraction done.
+    // Polled every iteration (each is a multigrid cycle, milliseconds on 10 000 spheres): the
+    // caller's progress and cancel check, with the digits of the residual gained so far as the
+    // fraction done.
     const CgOutcome cg = preconditioned_cg(
-        A, preconditioner, rhs, x, options.tolerance, max_iterations, 16, [&](std::int64_t, double residual) {
+        A, preconditioner, rhs, x, options.tolerance, max_iterations, 1, [&](std::int64_t, double residual) {
           if (poll) poll(std::clamp(std::log(residual) / std::log(options.tolerance), 0.0, 1.0));
         });
     s.iterations = cg.iterations;

@@ -1,7 +1,8 @@
 // Stokes flow through the pore network (DESIGN.md section 14): conductance
 // g = A_f R_h^2 / (2 mu L) per throat, mass balance in every pore, pressure 1 on the pores of
 // the inlet wall and 0 on those of the outlet wall, no flux through the lateral walls; a sparse
-// SPD system solved by conjugate gradients with an incomplete-Cholesky preconditioner.
+// SPD system solved by conjugate gradients preconditioned by smoothed-aggregation multigrid
+// (aggregation_amg.h).
 #pragma once
 
 #include <cstdint>

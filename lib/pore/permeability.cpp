@@ -37,9 +37,9 @@ void validate(const Bed& bed, int axis, const PoreOptions& options) {
                                                 " spheres; the pore network needs at least 4");
   if (bed.size() > (std::size_t{1} << 31))
     throw Error(ErrorKind::ResourceLimit, "bed has more than 2^31 spheres; the pore network supports up to 2^31");
-  // Measured (docs/pore.md): 475 MB for 100 000 spheres - triangulation, pores, throats, the
-  // matrix and its incomplete Cholesky factor - grows linearly; plus the shortest-path map.
-  constexpr double kBytesPerSphere = 5000, kBytesPerMapCell = 64;
+  // Measured (docs/pore.md): 515 MB peak for 100 000 spheres - triangulation, pores, throats,
+  // the matrix and its multigrid hierarchy - grows linearly; plus the shortest-path map.
+  constexpr double kBytesPerSphere = 6000, kBytesPerMapCell = 64;
   require_memory(kBytesPerSphere * static_cast<double>(bed.size()) +
                      kBytesPerMapCell * static_cast<double>(options.tau_nx) * static_cast<double>(options.tau_ny),
                  "the pore network of " + std::to_string(bed.size()) + " spheres");

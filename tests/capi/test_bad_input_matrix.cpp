@@ -1720,6 +1720,7 @@ std::vector<Case> build_table(World& w) {
       {"tau_ny", 0, 10000, false, false, true, "0..10000"},
       {"margin", 0, 1e9, false, false, false, "a length >= 0 m"},
       {"threads", 0, 1024, false, false, true, "0..1024 (0 = OpenMP default)"},
+      {"slip_walls", 0, 1, false, false, true, "0 (no-slip walls"},
   };
   auto pore_set = [&w](const char* key, double v) { return pb_pore_options_set(w.pore, key, v); };
   t.handle<pb_pore_options>("pb_pore_options_set", "options", "pb_pore_options", dead_pore_options,
@@ -1799,9 +1800,12 @@ std::vector<Case> build_table(World& w) {
           return st;
         },
         PB_ERR_OUT_OF_RANGE, "tau_nx = 0, tau_ny = 5");
-  t.add("pb_permeability", "max_iterations = 1 (iteration budget)",
+  // A tolerance no double residual reaches: the multigrid solves small networks exactly in one
+  // step, so a budget alone would not fail here.
+  t.add("pb_permeability", "max_iterations = 1, tolerance = 1e-300 (iteration budget)",
         [&w] {
-          pb_pore_options* o = pore_options_with({{"tau_nx", 0}, {"tau_ny", 0}, {"max_iterations", 1}});
+          pb_pore_options* o =
+              pore_options_with({{"tau_nx", 0}, {"tau_ny", 0}, {"max_iterations", 1}, {"tolerance", 1e-300}});
           const pb_status st = network(w.bed, PB_AXIS_Z, o);
           pb_pore_options_destroy(o);
           return st;
