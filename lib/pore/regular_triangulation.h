@@ -20,8 +20,9 @@ inline std::int64_t wall_vertex(std::int64_t spheres, int axis, int side) { retu
 
 struct Triangulation {
   std::int64_t spheres = 0;
-  // Tetrahedra with at least one sphere vertex, vertices ascending, cells sorted: the order does
-  // not depend on CGAL's insertion order. Facet f of a cell is the one opposite vertex f.
+  // Tetrahedra with at least one sphere vertex, vertices ascending. Cells are in a spatially
+  // coherent order (by their vertices' ranks along a Morton curve through the box) that depends
+  // on the bed only, not on CGAL's insertion order. Facet f of a cell is the one opposite vertex f.
   std::vector<std::array<std::int64_t, 4>> cells;
   // neighbours[c][f]: the cell across facet f, -1 when that cell has no sphere vertex (beyond
   // the walls).
