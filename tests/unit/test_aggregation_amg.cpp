@@ -7,10 +7,8 @@
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <cstring>
 #include <functional>
 #include <random>
@@ -388,37 +386,6 @@ TEST(AggregationAmg, UnstructuredNetworkConverges) {
     EXPECT_LE(cg.iterations, 40) << "coarse_size " << coarse_size;
     EXPECT_LE(relative_residual(sys.A, sys.b, x), 1e-8 * 1.01);
     EXPECT_LE((x - x_ref).norm(), 1e-5 * x_ref.norm());
-  }
-}
-
-// Timing comparison with the incomplete-Cholesky preconditioner of network_solve.cpp; prints,
-// asserts nothing. Run with --gtest_also_run_disabled_tests --gtest_filter='*Benchmark*'.
-TEST(AggregationAmg, DISABLED_BenchmarkAgainstIncompleteCholesky) {
-  using Clock = std::chrono::steady_clock;
-  auto seconds = [](Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); };
-  for (const int n : {40, 85}) {
-    const LinearSystem sys = lattice(n);
-    Eigen::VectorXd x;
-    auto t0 = Clock::now();
-    AggregationAmg amg;
-    amg.compute(sys.A);
-    auto t1 = Clock::now();
-    const CgOutcome a = solve_cg(sys.A, amg, sys.b, x, 1e-8);
-    auto t2 = Clock::now();
-    std::printf("n = %d, %lld unknowns: AMG %d levels, operator complexity %.3f: setup %.3f s, %lld iterations %.3f s (%.2f ms per iteration), residual %.2e\n",
-                n, static_cast<long long>(sys.A.rows()), amg.levels(), amg.operator_complexity(), seconds(t0, t1),
-                static_cast<long long>(a.iterations), seconds(t1, t2), 1e3 * seconds(t1, t2) / std::max<double>(1, static_cast<double>(a.iterations)),
-                relative_residual(sys.A, sys.b, x));
-    t0 = Clock::now();
-    IncompleteCholeskyPreconditioner ic;
-    ic.compute(sys.A);
-    t1 = Clock::now();
-    const CgOutcome c = solve_cg(sys.A, ic, sys.b, x, 1e-8);
-    t2 = Clock::now();
-    std::printf("n = %d, %lld unknowns: IC setup %.3f s, %lld iterations %.3f s (%.2f ms per iteration), residual %.2e\n", n,
-                static_cast<long long>(sys.A.rows()), seconds(t0, t1), static_cast<long long>(c.iterations), seconds(t1, t2),
-                1e3 * seconds(t1, t2) / std::max<double>(1, static_cast<double>(c.iterations)), relative_residual(sys.A, sys.b, x));
-    std::fflush(stdout);
   }
 }
 
