@@ -119,7 +119,7 @@ typedef enum pb_fit_model_status {
   PB_FIT_NOT_REQUESTED = 1, /**< not in the model mask */
   PB_FIT_NOT_APPLICABLE = 2, /**< too few points or distinct x, or x <= 0 for M5/M6 (see the note) */
   PB_FIT_FAILED = 3, /**< the solver did not converge (see the note) */
-  PB_FIT_DEGENERATE = 4, /**< fitted, but the printed form does not exist (M4/M5 with p3 = 0) */
+  PB_FIT_DEGENERATE = 4, /**< fitted, but the printed form does not exist (M4/M5 with p3 = 0, or printed parameters that overflow a double) */
 } pb_fit_model_status;
 
 /** pb_whiteness values (capi/lists/constants.txt). */
