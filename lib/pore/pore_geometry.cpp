@@ -251,6 +251,7 @@ NetworkGeometry network_geometry(const Bed& bed, const Triangulation& t, const P
   const double min_length = 1e-9 * r_mean;  // exactly cospherical cells share their centre
 
   const int threads = options.threads;
+  const bool slip = options.slip_walls != 0;
 #pragma omp parallel for schedule(static) num_threads(threads > 0 ? threads : omp_get_max_threads()) if (cells > 1000)
   for (std::int64_t c = 0; c < cells; ++c) {
     const auto& ids = t.cells[static_cast<std::size_t>(c)];
@@ -312,7 +313,6 @@ NetworkGeometry network_geometry(const Bed& bed, const Triangulation& t, const P
       if (h0 != h1) u = std::clamp(h0 / (h0 - h1), 0.0, 1.0);
       th.centre = c0 + u * (c1 - c0);
     }
-    const bool slip = options.slip_walls != 0;
     const FacetArea fa = facet_area(fr, poly, slip);
     th.fluid_area = fa.fluid_area;
     th.wetted_perimeter = fa.wetted_perimeter;
