@@ -26,13 +26,10 @@ void require_closed_interval(const char* name, double value, double lo, double h
                                            format_number(lo) + ", " + format_number(hi) + "]");
 }
 
-// (1 - phi)^2 / phi^3 and (1 - phi) / phi^3: the bed factors shared by all laws.
-double viscous_bed_factor(double phi) { return (1.0 - phi) * (1.0 - phi) / (phi * phi * phi); }
-double inertial_bed_factor(double phi) { return (1.0 - phi) / (phi * phi * phi); }
-
 // The laws multiply moderate numbers, so only extreme inputs (d ~ 1e-160 m, say) overflow;
 // the finite check below turns that into an error naming the inputs.
-ClosureCoefficients finish(double A, double B, const char* law) {
+ClosureCoefficients finish(LawTerms terms, const char* law) {
+  const double A = terms.A, B = terms.B;
   if (!std::isfinite(A) || !std::isfinite(B) || !(A > 0))
     throw Error(ErrorKind::NumericalFailure,
                 std::string(law) + ": A = " + format_number(A) + ", B = " + format_number(B) +
@@ -65,8 +62,7 @@ ClosureCoefficients kozeny_carman(double porosity, double s0_carman, double k0, 
   require_positive("k0", k0, "dimensionless");
   // tau_f = tau^2 with tau = Lp/L0 >= 1, so a factor below 1 would be a path shorter than the bed.
   require_at_least("tau_factor", tau_factor, 1.0);
-  const double A = k0 * tau_factor * s0_carman * s0_carman * viscous_bed_factor(porosity);
-  return finish(A, 0.0, "kozeny_carman");
+  return finish(kozeny_carman_terms(porosity, s0_carman, k0, tau_factor), "kozeny_carman");
 }
 
 ClosureCoefficients kozeny_carman_classic(double porosity, double s0_carman) {
@@ -81,18 +77,14 @@ ClosureCoefficients kozeny_carman_paper(double porosity, double s0_carman, doubl
 ClosureCoefficients ergun(double porosity, double d) {
   require_open_interval("porosity", porosity, 0.0, 1.0);
   require_positive("d", d, "m");
-  const double A = 150.0 * viscous_bed_factor(porosity) / (d * d);
-  const double B = 1.75 * inertial_bed_factor(porosity) / d;
-  return finish(A, B, "ergun");
+  return finish(ergun_terms(porosity, d), "ergun");
 }
 
 ClosureCoefficients macdonald(double porosity, double d, double roughness_b) {
   require_open_interval("porosity", porosity, 0.0, 1.0);
   require_positive("d", d, "m");
   require_closed_interval("roughness_b", roughness_b, kMacdonaldSmooth, kMacdonaldRough);
-  const double A = 180.0 * viscous_bed_factor(porosity) / (d * d);
-  const double B = roughness_b * inertial_bed_factor(porosity) / d;
-  return finish(A, B, "macdonald");
+  return finish(macdonald_terms(porosity, d, roughness_b), "macdonald");
 }
 
 double pressure_gradient(const ClosureCoefficients& coefficients, double mu, double rho, double v) {

@@ -18,6 +18,26 @@ struct ClosureCoefficients {
   double f;  // OpenFOAM DarcyForchheimer f = 2B [1/m] (its source term carries rho|U|f/2)
 };
 
+// The laws' arithmetic without argument checks, for callers that have checked porosity in (0, 1)
+// and d, S0 > 0 themselves and evaluate many cells (phi_model/model_closure.cpp); the checked laws
+// below compute through these, so both give the same bits.
+struct LawTerms {
+  double A;  // [1/m^2]
+  double B;  // [1/m]
+};
+// (1 - phi)^2 / phi^3 and (1 - phi) / phi^3: the bed factors shared by all laws.
+inline double viscous_bed_factor(double phi) { return (1.0 - phi) * (1.0 - phi) / (phi * phi * phi); }
+inline double inertial_bed_factor(double phi) { return (1.0 - phi) / (phi * phi * phi); }
+inline LawTerms kozeny_carman_terms(double phi, double s0_carman, double k0, double tau_factor) {
+  return {k0 * tau_factor * s0_carman * s0_carman * viscous_bed_factor(phi), 0.0};
+}
+inline LawTerms ergun_terms(double phi, double d) {
+  return {150.0 * viscous_bed_factor(phi) / (d * d), 1.75 * inertial_bed_factor(phi) / d};
+}
+inline LawTerms macdonald_terms(double phi, double d, double roughness_b) {
+  return {180.0 * viscous_bed_factor(phi) / (d * d), roughness_b * inertial_bed_factor(phi) / d};
+}
+
 // Builds the derived fields (K, d, f) from A > 0 and B >= 0, e.g. for coefficients fitted
 // elsewhere. Every law below returns through this function.
 ClosureCoefficients closure_from_coefficients(double A, double B);

@@ -53,21 +53,30 @@ std::string applicability(int model, const std::vector<double>& x, std::size_t d
   return "";
 }
 
-std::vector<double> standard_errors(int model, const RefinedFit& refined,
-                                    const std::vector<double>& jacobian, double scaled_rss,
-                                    std::size_t n) {
-  const int k = param_count(model);
-  std::vector<double> se(static_cast<std::size_t>(k), kNaN);
-  if (refined.covariance.empty()) return se;
+// The covariances of a converged fit (both empty when Ceres found J^T W J singular): of the
+// internal parameters, C s2 with s2 = RSS/(n - k) in the scaled problem, and of the printed ones,
+// J C J^T s2 with J = dp/dt.
+void covariances(ModelFit& m, const RefinedFit& refined, const std::vector<double>& jacobian, double scaled_rss,
+                 std::size_t n) {
+  const int k = param_count(m.model);
+  const auto kk = static_cast<std::size_t>(k * k);
+  m.stderrs.assign(static_cast<std::size_t>(k), kNaN);
+  m.internal_covariance.clear();
+  m.covariance.clear();
+  if (refined.covariance.empty()) return;
   const double s2 = scaled_rss / static_cast<double>(n - static_cast<std::size_t>(k));
-  for (int a = 0; a < k; ++a) {  // diag(J C J^T) s2
-    double v = 0;
-    for (int i = 0; i < k; ++i)
-      for (int j = 0; j < k; ++j)
-        v += jacobian[a * k + i] * refined.covariance[i * k + j] * jacobian[a * k + j];
-    se[a] = std::sqrt(std::fmax(v * s2, 0.0));
-  }
-  return se;
+  m.internal_covariance.resize(kk);
+  for (std::size_t i = 0; i < kk; ++i) m.internal_covariance[i] = refined.covariance[i] * s2;
+  m.covariance.assign(kk, 0.0);
+  for (int a = 0; a < k; ++a)
+    for (int b = 0; b < k; ++b) {
+      double v = 0;
+      for (int i = 0; i < k; ++i)
+        for (int j = 0; j < k; ++j) v += jacobian[a * k + i] * refined.covariance[i * k + j] * jacobian[b * k + j];
+      m.covariance[static_cast<std::size_t>(a * k + b)] = v * s2;
+    }
+  for (int a = 0; a < k; ++a) m.stderrs[static_cast<std::size_t>(a)] =
+      std::sqrt(std::fmax(m.covariance[static_cast<std::size_t>(a * k + a)], 0.0));
 }
 
 void fit_one(ModelFit& m, const FitResult& r, const std::vector<double>& x,
@@ -95,7 +104,7 @@ void fit_one(ModelFit& m, const FitResult& r, const std::vector<double>& x,
     rss += sqrt_w[i] * sqrt_w[i] * m.residuals[i] * m.residuals[i];
   }
   m.rss = rss;
-  m.stderrs = standard_errors(m.model, refined, jacobian, rss / (r.scales.y * r.scales.y), x.size());
+  covariances(m, refined, jacobian, rss / (r.scales.y * r.scales.y), x.size());
   m.exact_fit = rss <= r.rss_floor;
   m.status = ModelStatus::Ok;
   for (double p : m.params)
@@ -146,6 +155,8 @@ FitResult fit_models(const std::vector<double>& x, const std::vector<double>& y,
     max_y = std::fmax(max_y, std::fabs(y[i]));
     sum_wy2 += sqrt_w[i] * sqrt_w[i] * y[i] * y[i];
   }
+  r.x_min = *std::min_element(x.begin(), x.end());
+  r.x_max = *std::max_element(x.begin(), x.end());
   r.scales.x = max_x > 0 ? max_x : 1.0;
   r.scales.y = max_y > 0 ? max_y : 1.0;
   const double eps = std::numeric_limits<double>::epsilon();

@@ -24,6 +24,11 @@ struct ModelFit {
   std::vector<double> internal;  // t in the scaled internal form
   std::vector<double> params;    // p1..pk as printed in Table 2
   std::vector<double> stderrs;   // standard errors of p (NaN when the covariance is singular)
+  // Parameter covariances scaled by RSS/(n - k), row-major k x k; empty when the Jacobian is rank
+  // deficient. `internal_covariance` is that of `internal` (what the fit itself determines, and
+  // what a Phi model keeps), `covariance` that of the printed `params` (J C J^T).
+  std::vector<double> internal_covariance;
+  std::vector<double> covariance;
   std::vector<double> residuals; // y - f(x), in input order
   double rss = 0;                // sum w (y - f)^2
   double rss_floored = 0;        // max(rss, floor) as used by AIC
@@ -39,6 +44,7 @@ struct FitResult {
   int best = 0;                  // selected model, 0 when none is Ok
   Scales scales;
   std::size_t n = 0;
+  double x_min = 0, x_max = 0;   // range of the data's x
   double rss_floor = 0;          // n (100 eps rms(y))^2
 };
 
