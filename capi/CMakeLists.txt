@@ -14,6 +14,7 @@ add_library(porebed SHARED
   src/rem_api.cpp
   src/ptm_api.cpp
   src/pore_api.cpp
+  src/phi_model_api.cpp
 )
 add_library(porebed::porebed ALIAS porebed)
 target_include_directories(porebed

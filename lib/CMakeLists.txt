@@ -46,11 +46,18 @@ add_library(porebed_core STATIC
   pore/shortest_path.cpp
   pore/permeability.cpp
   pore/network_vtk.cpp
+  phi_model/quantities.cpp
+  phi_model/phi_model.cpp
+  phi_model/phi_model_json.cpp
+  phi_model/paper_models.cpp
+  phi_model/model_closure.cpp
 )
 target_include_directories(porebed_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_options(porebed_core PRIVATE -Wall -Wextra -Wpedantic)
 target_link_libraries(porebed_core PUBLIC Eigen3::Eigen Nanoflann::nanoflann Ceres::ceres
                                           OpenMP::OpenMP_CXX)
+# The Phi model file (phi_model/phi_model_json.cpp) is JSON, read and written with nlohmann.
+target_link_libraries(porebed_core PRIVATE nlohmann_json::nlohmann_json)
 # Only pore/regular_triangulation.cpp includes CGAL; its headers are heavy, keep them private.
 target_link_libraries(porebed_core PRIVATE CGAL::CGAL)
 # CGAL's interval filters in round-to-nearest mode (one nextafter per operation instead of the

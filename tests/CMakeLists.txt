@@ -37,6 +37,7 @@ add_executable(porebed_capi_tests
   capi/test_ptm_api.cpp
   capi/test_pore_api.cpp
   capi/test_concurrency.cpp
+  capi/test_phi_model_api.cpp
   capi/test_bad_input_matrix.cpp
 )
 target_link_libraries(porebed_capi_tests PRIVATE porebed GTest::gtest_main)

@@ -1,4 +1,5 @@
 // C entry points for the approximation functions (lib/fit).
+#include <cmath>
 #include <string>
 
 #include "array_args.h"
@@ -136,6 +137,15 @@ pb_status pb_fit_params(const pb_fit* fit, int32_t model, int32_t capacity, doub
 
 pb_status pb_fit_stderrs(const pb_fit* fit, int32_t model, int32_t capacity, double* stderrs) {
   return guarded(__func__, [&] { pb::capi::copy_to_caller(fitted_model(fit, model).stderrs, capacity, stderrs, "stderrs"); });
+}
+
+pb_status pb_fit_covariance(const pb_fit* fit, int32_t model, int32_t capacity, double* covariance) {
+  return guarded(__func__, [&] {
+    const ModelFit& m = fitted_model(fit, model);
+    const std::size_t k = m.params.size();
+    pb::capi::copy_to_caller(m.covariance.empty() ? std::vector<double>(k * k, NAN) : m.covariance, capacity,
+                             covariance, "covariance");
+  });
 }
 
 pb_status pb_fit_statistics(const pb_fit* fit, int32_t model, int32_t capacity, double* values) {

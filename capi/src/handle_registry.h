@@ -24,6 +24,7 @@ template <> struct HandleName<pb_ptm_options_s> { static constexpr const char* v
 template <> struct HandleName<pb_ptm_result_s> { static constexpr const char* value = "pb_ptm_result"; };
 template <> struct HandleName<pb_pore_options_s> { static constexpr const char* value = "pb_pore_options"; };
 template <> struct HandleName<pb_pore_result_s> { static constexpr const char* value = "pb_pore_result"; };
+template <> struct HandleName<pb_phi_model_s> { static constexpr const char* value = "pb_phi_model"; };
 
 // Records `address` as a live handle of type `type` (throws std::bad_alloc when the table cannot grow).
 void register_live(const void* address, const char* type);

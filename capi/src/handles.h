@@ -50,3 +50,10 @@ struct pb_pore_result_s {
   explicit pb_pore_result_s(pb::pore::PermeabilityResult r) : result(std::move(r)) {}
   const pb::pore::PermeabilityResult result;
 };
+
+#include "phi_model/phi_model.h"
+
+struct pb_phi_model_s {
+  explicit pb_phi_model_s(pb::phi::PhiModel m) : model(std::move(m)) {}
+  pb::phi::PhiModel model;
+};

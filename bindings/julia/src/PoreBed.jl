@@ -143,6 +143,9 @@ const PB_LAW_MACDONALD_SMOOTH = Int32(1)
 const PB_LAW_MACDONALD_ROUGH = Int32(2)
 const PB_LAW_KOZENY_CARMAN = Int32(3)
 const PB_LAW_KOZENY_CARMAN_PAPER = Int32(4)
+const PB_LAW_NETWORK_ERGUN = Int32(5)
+const PB_LAW_NETWORK_MACDONALD_SMOOTH = Int32(6)
+const PB_LAW_NETWORK_MACDONALD_ROUGH = Int32(7)
 const PB_CORRELATION_KEY = Int32(0)
 const PB_CORRELATION_NAME = Int32(1)
 const PB_CORRELATION_REFERENCE = Int32(2)
@@ -161,6 +164,21 @@ const PB_PATH_STEP_GUARD = Int32(4)
 const PB_AXIS_X = Int32(0)
 const PB_AXIS_Y = Int32(1)
 const PB_AXIS_Z = Int32(2)
+const PB_PHI_EXTRAPOLATE = Int32(1)
+const PB_PHI_VALUE_ABSENT = Int32(1)
+const PB_PHI_VALUE_EXTRAPOLATED = Int32(2)
+const PB_PHI_VALUE_NO_UNCERTAINTY = Int32(4)
+const PB_PHI_VALUE_INVALID = Int32(8)
+const PB_PHI_FIELD_NAME = Int32(0)
+const PB_PHI_FIELD_DESCRIPTION = Int32(1)
+const PB_PHI_FIELD_PRODUCER = Int32(2)
+const PB_PHI_FIELD_SOURCE = Int32(3)
+const PB_PHI_FIELD_SOURCE_SHA256 = Int32(4)
+const PB_PHI_FIELD_SET = Int32(5)
+const PB_PHI_FIELD_CONTAINER = Int32(6)
+const PB_PHI_FIELD_PTM_VARIANT = Int32(7)
+const PB_PHI_FIELD_PORE_WALLS = Int32(8)
+const PB_PHI_FIELD_ORIGIN = Int32(9)
 # Keys of pb_direct_properties() in output order (C index + 1).
 const DIRECT_KEYS = (:n_particles, :Vs, :Vp, :V, :lc, :porosity, :packing, :void_ratio, :Sp, :S0_kozeny, :S0_carman, :d32, :d_mean, :d_sd,)
 const PB_DIRECT_COUNT = 14
@@ -182,6 +200,12 @@ const PB_PTM_SUMMARY_COUNT = 22
 # Keys of pb_permeability() in output order (C index + 1).
 const PORE_SUMMARY_KEYS = (:K, :K_interior, :K_core, :K_wall, :porosity, :d32, :K_ergun, :K_kozeny_carman, :K_over_ergun, :K_over_kozeny_carman, :tau_shortest, :tau_shortest_sd, :tau_shortest_min, :tau_shortest_max, :length, :area, :network_fluid_volume, :fluid_volume_error, :spheres, :hidden_spheres, :pores, :throats, :inlet_pores, :outlet_pores, :iterations, :residual, :threads, :seconds, :porosity_core, :K_core_over_ergun_core,)
 const PB_PORE_SUMMARY_COUNT = 30
+# Keys of pb_phi_model_eval() in output order (C index + 1).
+const PHI_QUANTITY_KEYS = (:porosity, :porosity_bbox, :Vs, :Vp, :V, :lc, :Sp, :S0_kozeny, :S0_carman, :d32, :tau, :tau_core, :tau_shortest, :K, :K_interior, :K_core, :direct_Vs, :direct_Vp, :direct_V, :direct_lc, :direct_Sp, :direct_S0_kozeny, :direct_S0_carman, :K_over_ergun, :K_over_kozeny_carman, :K_over_kozeny_carman_paper, :ergun_constant, :kozeny_constant, :kozeny_paper_constant,)
+const PB_PHI_COUNT = 29
+# Keys of pb_phi_model_get_setup() in output order (C index + 1).
+const PHI_SETUP_KEYS = (:d_mean, :porosity, :n_particles, :n_fractions, :expansion_factor, :seeds, :beds,)
+const PB_PHI_SETUP_COUNT = 7
 # END GENERATED: constants
 
 @doc """

@@ -137,6 +137,9 @@ typedef enum pb_closure_law {
   PB_LAW_MACDONALD_ROUGH = 2, /**< Macdonald, rough particles: 180 and 4.0 */
   PB_LAW_KOZENY_CARMAN = 3, /**< Kozeny-Carman, k0 tau_f = 5 (k0 = 2.5, tau_f = 2): A = 5 S0^2 (1-phi)^2/phi^3, B = 0 */
   PB_LAW_KOZENY_CARMAN_PAPER = 4, /**< the paper's literal form C = 5 with tau_f = tau^2 (counts tortuosity twice) */
+  PB_LAW_NETWORK_ERGUN = 5, /**< network-calibrated (a Phi model's): A = 1/K(sigma) from its pore-network permeability, B of Ergun's 1.75 (1-phi)/(phi^3 d32) */
+  PB_LAW_NETWORK_MACDONALD_SMOOTH = 6, /**< network-calibrated: A = 1/K(sigma), B of Macdonald's smooth 1.8 (1-phi)/(phi^3 d32) */
+  PB_LAW_NETWORK_MACDONALD_ROUGH = 7, /**< network-calibrated: A = 1/K(sigma), B of Macdonald's rough 4.0 (1-phi)/(phi^3 d32) */
 } pb_closure_law;
 
 /** pb_correlation_field values (capi/lists/constants.txt). */
@@ -172,6 +175,33 @@ typedef enum pb_ptm_axis {
   PB_AXIS_Y = 1, /**< paths along y */
   PB_AXIS_Z = 2, /**< paths along z (the default; the paper's direction) */
 } pb_ptm_axis;
+
+/** pb_phi_eval_flag values (capi/lists/constants.txt). */
+typedef enum pb_phi_eval_flag {
+  PB_PHI_EXTRAPOLATE = 1, /**< evaluate also outside the fitted sigma/d_mean range (values there are flagged PB_PHI_VALUE_EXTRAPOLATED) */
+} pb_phi_eval_flag;
+
+/** pb_phi_value_flag values (capi/lists/constants.txt). */
+typedef enum pb_phi_value_flag {
+  PB_PHI_VALUE_ABSENT = 1, /**< the model has no function for this quantity: the value is NaN */
+  PB_PHI_VALUE_EXTRAPOLATED = 2, /**< sigma/d_mean lies outside the range the function was fitted on */
+  PB_PHI_VALUE_NO_UNCERTAINTY = 4, /**< the function has no covariance (e.g. a published one): the uncertainty is NaN */
+  PB_PHI_VALUE_INVALID = 8, /**< the law is undefined at this cell's values (e.g. an extrapolated porosity outside (0, 1)): NaN */
+} pb_phi_value_flag;
+
+/** pb_phi_model_field values (capi/lists/constants.txt). */
+typedef enum pb_phi_model_field {
+  PB_PHI_FIELD_NAME = 0, /**< name of the model: the study's name, or the built-in's (paper-A) */
+  PB_PHI_FIELD_DESCRIPTION = 1, /**< one line on what the model describes */
+  PB_PHI_FIELD_PRODUCER = 2, /**< what wrote it, e.g. porebed 0.4.0 */
+  PB_PHI_FIELD_SOURCE = 3, /**< what it was made from: the study description's file name, or the publication */
+  PB_PHI_FIELD_SOURCE_SHA256 = 4, /**< SHA-256 of the source file (a study's study.json), 64 hex digits; empty if none */
+  PB_PHI_FIELD_SET = 5, /**< the study set of the beds: A (REM k = 1e-4), B (k = 1e-3) or k<value> */
+  PB_PHI_FIELD_CONTAINER = 6, /**< container the beds were packed in: walls (a walled box) */
+  PB_PHI_FIELD_PTM_VARIANT = 7, /**< rule set of the PTM tortuosity tau, e.g. S0 (docs/ptm.md) */
+  PB_PHI_FIELD_PORE_WALLS = 8, /**< wall condition of the pore-network permeability K: slip or no-slip; empty if none */
+  PB_PHI_FIELD_ORIGIN = 9, /**< where this handle came from: the path it was loaded from, builtin:<name>, or created (read-only) */
+} pb_phi_model_field;
 
 /** Indices into the pb_direct_properties() output array (capi/lists/direct_properties.txt). */
 typedef enum pb_direct_property {
@@ -342,6 +372,54 @@ typedef enum pb_pore_summary_value {
 } pb_pore_summary_value;
 /** Number of values pb_permeability() writes. */
 #define PB_PORE_SUMMARY_COUNT 30
+
+/** Indices into the pb_phi_model_eval() output array (capi/lists/phi_quantities.txt). */
+typedef enum pb_phi_quantity {
+  PB_PHI_POROSITY = 0, /**< [1] porosity 1 - Vs/V of the container (REM; paper Fig. 7, Eq. 11) */
+  PB_PHI_POROSITY_BBOX = 1, /**< [1] porosity 1 - Vs/V_bbox, V_bbox the bounding box of the sphere surfaces (PathFinder's; Fig. 9, Eq. 13) */
+  PB_PHI_VS = 2, /**< [m^3] solid volume of the bed's spheres (Eq. 14) */
+  PB_PHI_VP = 3, /**< [m^3] pore volume V_bbox - Vs (Eq. 15) */
+  PB_PHI_V = 4, /**< [m^3] bed volume V_bbox (Eq. 16) */
+  PB_PHI_LC = 5, /**< [m] characteristic length (V/2)^(1/3) (Eq. 12) */
+  PB_PHI_SP = 6, /**< [m^2] inner surface, the spheres' surfaces (Eq. 17) */
+  PB_PHI_S0_KOZENY = 7, /**< [1/m] Kozeny specific surface Sp/V (Eq. 18) */
+  PB_PHI_S0_CARMAN = 8, /**< [1/m] Carman specific surface Sp/Vs (Eq. 19); the closures' d32 is 6/S0_carman */
+  PB_PHI_D32 = 9, /**< [m] Sauter diameter 6 Vs/Sp of the bed's spheres */
+  PB_PHI_TAU = 10, /**< [1] geometric tortuosity: the PTM whole-bed mean (the paper's measure, Eq. 20) */
+  PB_PHI_TAU_CORE = 11, /**< [1] PTM tortuosity of the core, away from the bottom and top wall layers */
+  PB_PHI_TAU_SHORTEST = 12, /**< [1] shortest-path geometric tortuosity through the pore network */
+  PB_PHI_K = 13, /**< [m^2] pore-network permeability of the bed (wall-to-wall pressure drop) */
+  PB_PHI_K_INTERIOR = 14, /**< [m^2] pore-network permeability from the interior pressure gradient */
+  PB_PHI_K_CORE = 15, /**< [m^2] pore-network permeability of the core, away from the lateral walls */
+  PB_PHI_DIRECT_VS = 16, /**< [m^3] solid volume of the distribution (direct; Table 3) */
+  PB_PHI_DIRECT_VP = 17, /**< [m^3] pore volume at the target porosity (direct; Table 3) */
+  PB_PHI_DIRECT_V = 18, /**< [m^3] bed volume at the target porosity (direct; Table 3) */
+  PB_PHI_DIRECT_LC = 19, /**< [m] characteristic length (direct; Table 3) */
+  PB_PHI_DIRECT_SP = 20, /**< [m^2] inner surface (direct; Table 3) */
+  PB_PHI_DIRECT_S0_KOZENY = 21, /**< [1/m] Kozeny specific surface (direct; Table 3) */
+  PB_PHI_DIRECT_S0_CARMAN = 22, /**< [1/m] Carman specific surface (direct; Table 3) */
+  PB_PHI_K_OVER_ERGUN = 23, /**< [1] closure check: K / Ergun's permeability at the bed's porosity and d32 */
+  PB_PHI_K_OVER_KOZENY_CARMAN = 24, /**< [1] closure check: K / Kozeny-Carman's (180 form) */
+  PB_PHI_K_OVER_KOZENY_CARMAN_PAPER = 25, /**< [1] closure check: K / the paper's literal Kozeny-Carman (tau_f = tau^2) */
+  PB_PHI_ERGUN_CONSTANT = 26, /**< [1] closure check: the constant in place of Ergun's 150 that matches K */
+  PB_PHI_KOZENY_CONSTANT = 27, /**< [1] closure check: the constant in place of the 180 that matches K */
+  PB_PHI_KOZENY_PAPER_CONSTANT = 28, /**< [1] closure check: the constant in place of the paper's 5 that matches K */
+} pb_phi_quantity;
+/** Number of values pb_phi_model_eval() writes. */
+#define PB_PHI_COUNT 29
+
+/** Indices into the pb_phi_model_get_setup() output array (capi/lists/phi_setup.txt). */
+typedef enum pb_phi_setup_value {
+  PB_PHI_SETUP_D_MEAN = 0, /**< [m] mean diameter d_e of the beds: the reference length of the stored functions */
+  PB_PHI_SETUP_POROSITY = 1, /**< [1] target porosity phi_e of the Radius Expansion Method */
+  PB_PHI_SETUP_N_PARTICLES = 2, /**< [1] requested number of spheres N per bed */
+  PB_PHI_SETUP_N_FRACTIONS = 3, /**< [1] bins n_f of the discretised distribution */
+  PB_PHI_SETUP_EXPANSION_FACTOR = 4, /**< [1] REM expansion factor k */
+  PB_PHI_SETUP_SEEDS = 5, /**< [1] REM seeds per sigma */
+  PB_PHI_SETUP_BEDS = 6, /**< [1] packed beds the functions were fitted to */
+} pb_phi_setup_value;
+/** Number of values pb_phi_model_get_setup() writes. */
+#define PB_PHI_SETUP_COUNT 7
 /* END GENERATED: lists */
 
 /* ------------------------------------------------------------------------------------------ */
@@ -626,6 +704,14 @@ PB_API pb_status pb_fit_params(const pb_fit* fit, int32_t model, int32_t capacit
  * the Jacobian is rank deficient (see the note).
  */
 PB_API pb_status pb_fit_stderrs(const pb_fit* fit, int32_t model, int32_t capacity, double* stderrs);
+
+/**
+ * Covariance of p1..pk, row-major k x k (capacity >= k*k): the Ceres covariance of the internal
+ * parameters (dense SVD), scaled by RSS/(n - k) and carried to the printed form by the Jacobian
+ * of the map between the two; its diagonal is the square of pb_fit_stderrs(). NaN everywhere
+ * where the Jacobian is rank deficient (see the note).
+ */
+PB_API pb_status pb_fit_covariance(const pb_fit* fit, int32_t model, int32_t capacity, double* covariance);
 
 /** Statistics of a fitted model in ::pb_fit_statistic order (capacity >= PB_FIT_STAT_COUNT). */
 PB_API pb_status pb_fit_statistics(const pb_fit* fit, int32_t model, int32_t capacity,
@@ -1258,6 +1344,246 @@ PB_API int32_t pb_pore_summary_value_count(void);
 PB_API const char* pb_pore_summary_key(int32_t index);
 /** SI unit of a summary value; NULL if out of range. */
 PB_API const char* pb_pore_summary_unit(int32_t index);
+
+/**@}*/
+
+/* ------------------------------------------------------------------------------------------ */
+/** @name Phi(sigma) at run time: a study's fitted functions in a solver (docs/runtime.md)     */
+/* ------------------------------------------------------------------------------------------ */
+/**@{*/
+
+/**
+ * A Phi model: for each ::pb_phi_quantity it holds, one function of the dimensionless width
+ * x = sigma/d_mean of the size distribution (a Table 2 model; for a study, the one AIC selected),
+ * its parameter covariance, the x range it was fitted on and the setup of the beds it describes
+ * (pb_phi_model_get_setup(), pb_phi_model_text()). A quantity of dimension length^p (the unit of
+ * pb_phi_quantity_unit(), power from pb_phi_quantity_length_power()) is stored as Q/d_mean^p, so
+ * Q(d_mean, sigma) = d_mean^p y(sigma/d_mean): beds packed by REM are geometrically similar
+ * (scaled by s they keep porosity and tortuosity, S0 scales by 1/s, K by s^2), so a model made at
+ * one d_mean serves any other, as a study at that d_mean would up to seed noise.
+ *
+ * A model is immutable once loaded (pb_phi_model_load(), pb_phi_model_builtin()) and may then be
+ * shared read-only by any number of threads; the evaluation calls are thread-safe and
+ * single-threaded inside. The builder calls (pb_phi_model_create(), pb_phi_model_set_text(),
+ * pb_phi_model_set_setup(), pb_phi_model_add_fit(), pb_phi_model_add_function()) change a model
+ * and must not run while another thread uses it.
+ *
+ * Range policy: a value needs every function it is computed from; when x lies outside the range
+ * of one of them the call fails with ::PB_ERR_OUT_OF_RANGE naming that range (in x and in sigma at
+ * the given d_mean), unless the caller passes ::PB_PHI_EXTRAPOLATE in @p flags: then it is
+ * computed and flagged ::PB_PHI_VALUE_EXTRAPOLATED.
+ */
+typedef struct pb_phi_model_s pb_phi_model;
+
+/**
+ * Read a model file (JSON, "format": "porebed-phi-model", docs/runtime.md), e.g. the model.json
+ * that `porebed study` writes. Every key is checked: a truncated or malformed file gives
+ * ::PB_ERR_PARSE naming the file and the key (a missing key, an unknown model name, NaN/Inf or
+ * non-numeric parameters, a covariance that is not symmetric positive definite, a range that is
+ * empty or not positive for M5/M6); a "format_version" above the one this library reads gives
+ * ::PB_ERR_UNSUPPORTED; a file that cannot be opened ::PB_ERR_IO. Quantity keys this library does
+ * not know (written by a newer porebed) are skipped with a PB_LOG_WARNING message.
+ * @param path  file name (UTF-8), at most 64 MiB
+ * @param out   receives the model; destroy with pb_phi_model_destroy()
+ */
+PB_API pb_status pb_phi_model_load(const char* path, pb_phi_model** out);
+
+/**
+ * A built-in model of the paper's published functions, usable without a study:
+ * "paper-A" - set A (REM k = 1e-4): Eqs. 11-20 (porosity, lc, porosity_bbox, Vs, Vp, V, Sp,
+ * S0_kozeny, S0_carman, tau) and the direct functions of Table 3 (direct_*);
+ * "paper-B" - set B (k = 1e-3): tau of Eq. 20, which the paper says holds for set B as well, and
+ * Table 3's direct functions (the paper found no function for set B's porosity, so the laws that
+ * need one refuse paper-B with ::PB_ERR_UNSUPPORTED).
+ * Both at the paper's d_mean = 6.072 mm over its sigma = 0.0001 .. 1.15 mm, without covariance
+ * (the paper publishes none: uncertainties are NaN and flagged ::PB_PHI_VALUE_NO_UNCERTAINTY).
+ * @param name  a name of pb_phi_model_builtin_name()
+ */
+PB_API pb_status pb_phi_model_builtin(const char* name, pb_phi_model** out);
+
+/** Number of built-in models. */
+PB_API int32_t pb_phi_model_builtin_count(void);
+/** Name of built-in model @p index (0..count-1), e.g. "paper-A"; NULL otherwise. */
+PB_API const char* pb_phi_model_builtin_name(int32_t index);
+
+/** Destroy a model. NULL is accepted. */
+PB_API void pb_phi_model_destroy(pb_phi_model* model);
+
+/**
+ * Size and range of a model. Any out-pointer may be NULL.
+ * @param format_version  the file format version it was read from (or the one it would be written in)
+ * @param n_quantities    number of quantities it holds
+ * @param x_min, x_max    range of sigma/d_mean common to all its functions (the intersection of
+ *                        their fitted ranges; NaN for a model without functions)
+ */
+PB_API pb_status pb_phi_model_info(const pb_phi_model* model, int32_t* format_version,
+                                   int32_t* n_quantities, double* x_min, double* x_max);
+
+/**
+ * A text field of a model (@p field a ::pb_phi_model_field), e.g. its name or the SHA-256 of its
+ * study's description. "" when the model does not say.
+ * @return a string owned by @p model, valid until it is destroyed or the field is set again;
+ *         NULL for a bad argument (pb_last_error() says which)
+ */
+PB_API const char* pb_phi_model_text(const pb_phi_model* model, int32_t field);
+
+/** The setup of the model's beds in ::pb_phi_setup_value order, NaN where unknown (capacity >= PB_PHI_SETUP_COUNT). */
+PB_API pb_status pb_phi_model_get_setup(const pb_phi_model* model, int32_t capacity, double* values);
+
+/**
+ * One quantity's function. Any out-pointer may be NULL; for a quantity the model does not hold,
+ * *present = 0 and the others are 0 or NaN.
+ * @param quantity   a ::pb_phi_quantity
+ * @param fit_model  its ::pb_model (1..6)
+ * @param n_params   k, as pb_model_param_count()
+ * @param x_min, x_max  range of sigma/d_mean it was fitted on
+ * @param n_points   number of beds (points) it was fitted to; 0 when not known (published functions)
+ */
+PB_API pb_status pb_phi_model_quantity(const pb_phi_model* model, int32_t quantity, int32_t* present,
+                                       int32_t* fit_model, int32_t* n_params, double* x_min,
+                                       double* x_max, int64_t* n_points);
+
+/**
+ * Parameters p1..pk of a quantity's function in Table 2's printed form, in the model's variables:
+ * y = f(x; p) with x = sigma/d_mean and y = Q/d_mean^p [SI] (pb_model_eval() evaluates it), and
+ * their covariance, row-major k x k (NaN when the model has none). Either array may be NULL.
+ * @return ::PB_ERR_OUT_OF_RANGE for a quantity the model does not hold
+ */
+PB_API pb_status pb_phi_model_params(const pb_phi_model* model, int32_t quantity, int32_t capacity,
+                                     double* params, int32_t covariance_capacity, double* covariance);
+
+/**
+ * Every quantity at one distribution: values[q] = Q_q(d_mean, sigma) [SI, ::pb_phi_quantity
+ * order], NaN for the quantities the model does not hold.
+ * @param d_mean, sigma  the distribution's mean diameter [m] (finite, > 0) and standard
+ *                  deviation [m] (finite, >= 0)
+ * @param flags     0, or ::PB_PHI_EXTRAPOLATE (see the range policy above)
+ * @param capacity  length of each array given, >= PB_PHI_COUNT
+ * @param values    receives the values
+ * @param sd        NULL, or receives each value's 1-sd uncertainty from its fit: the delta method,
+ *                  sqrt(g^T C g) with g the gradient of the function in its parameters and C their
+ *                  covariance (NaN without covariance). Each function's own uncertainty; the
+ *                  fits of different quantities share beds, so they are not independent.
+ * @param value_flags  NULL, or receives ::pb_phi_value_flag bits per quantity
+ */
+PB_API pb_status pb_phi_model_eval(const pb_phi_model* model, double d_mean, double sigma, int32_t flags,
+                                   int32_t capacity, double* values, double* sd, int32_t* value_flags);
+
+/**
+ * pb_closure_runtime() straight from a model: everything a CFD code needs for a packed-bed zone of
+ * the distribution (d_mean, sigma), in ::pb_closure_value order, with porosity = the model's
+ * porosity(sigma) (the container porosity), S0 = its S0_carman(sigma) and d32 = 6/S0, and for
+ * ::PB_LAW_KOZENY_CARMAN_PAPER tau = its tau(sigma) (the PTM whole-bed mean, the paper's measure).
+ * The network-calibrated laws (::PB_LAW_NETWORK_ERGUN, ...) take A = 1/K(sigma) from the model's
+ * pore-network permeability and B from the named inertial law at that porosity and d32.
+ * @param law       a ::pb_closure_law; ::PB_ERR_UNSUPPORTED when the model lacks a function the
+ *                  law needs (e.g. K for a network law from paper-A)
+ * @param mu, rho, velocity  as pb_closure_runtime()
+ * @param capacity  >= PB_CLOSURE_COUNT
+ * @param value_flags  NULL, or receives ::PB_PHI_VALUE_EXTRAPOLATED when a function used was
+ *                  evaluated outside its range (with ::PB_PHI_EXTRAPOLATE), else 0
+ * @return ::PB_ERR_OUT_OF_RANGE when sigma/d_mean is outside a needed range (without
+ *         ::PB_PHI_EXTRAPOLATE), or when the model's values leave the law's domain there (porosity
+ *         outside (0, 1), S0 or K not > 0, tau < 1)
+ */
+PB_API pb_status pb_phi_model_closure(const pb_phi_model* model, int32_t law, double d_mean, double sigma,
+                                      int32_t flags, double mu, double rho, double velocity,
+                                      int32_t capacity, double* values, int32_t* value_flags);
+
+/**
+ * The closure of many cells at once, each with its own distribution: for cell i, OpenFOAM's
+ * DarcyForchheimer d[i] = A [1/m^2], f[i] = 2B [1/m] and porosity[i] of the distribution
+ * (d_mean[i], sigma[i]), exactly as pb_phi_model_closure() gives them. Thread-safe on one shared
+ * model (call it from every thread of a solver on its own cells); single-threaded inside; the
+ * same inputs give the same bits whatever the threads.
+ * @param n          number of cells, 0..10^9
+ * @param d_mean, sigma  n values each [m]; d_mean finite > 0, sigma finite >= 0
+ * @param flags      0, or ::PB_PHI_EXTRAPOLATE
+ * @param d, f, porosity  NULL (not wanted) or n values each; at least one of d, f, porosity,
+ *                   cell_flags must be given
+ * @param cell_flags NULL, or n ::pb_phi_value_flag values (::PB_PHI_VALUE_EXTRAPOLATED,
+ *                   ::PB_PHI_VALUE_INVALID)
+ * @return ::PB_ERR_INVALID_ARGUMENT / ::PB_ERR_OUT_OF_RANGE naming the first bad cell (a bad
+ *         d_mean or sigma, or outside the fitted range without ::PB_PHI_EXTRAPOLATE), nothing
+ *         written. With ::PB_PHI_EXTRAPOLATE a cell whose extrapolated values leave the law's
+ *         domain gets NaN and ::PB_PHI_VALUE_INVALID; the call then returns ::PB_ERR_OUT_OF_RANGE
+ *         naming the first such cell, with the other cells written (the one exception to "written
+ *         only on success", so that a solver sees which cells failed).
+ */
+PB_API pb_status pb_phi_model_closure_cells(const pb_phi_model* model, int32_t law, int64_t n,
+                                            const double* d_mean, const double* sigma, int32_t flags,
+                                            double* d, double* f, double* porosity, int32_t* cell_flags);
+
+/**
+ * A new, empty model (builder): functions are added with pb_phi_model_add_fit() or
+ * pb_phi_model_add_function(), the setup and text with pb_phi_model_set_setup() and
+ * pb_phi_model_set_text(), and the result written with pb_phi_model_write().
+ * @param d_mean  the reference mean diameter [m] (finite, > 0) of the beds the functions
+ *                describe: it makes them dimensionless, and is the setup's d_mean
+ */
+PB_API pb_status pb_phi_model_create(double d_mean, pb_phi_model** out);
+
+/**
+ * Set a text field (builder; @p field a ::pb_phi_model_field other than ::PB_PHI_FIELD_ORIGIN).
+ * @param value  UTF-8, at most 4096 bytes, no control characters; "" clears the field.
+ *               ::PB_PHI_FIELD_SOURCE_SHA256 takes "" or 64 hexadecimal digits.
+ */
+PB_API pb_status pb_phi_model_set_text(pb_phi_model* model, int32_t field, const char* value);
+
+/**
+ * Set one setup value (builder; @p index a ::pb_phi_setup_value other than ::PB_PHI_SETUP_D_MEAN,
+ * which pb_phi_model_create() fixed). NaN clears it; otherwise porosity in (0, 1), the expansion
+ * factor in (0, 1), the counts whole numbers >= 1.
+ */
+PB_API pb_status pb_phi_model_set_setup(pb_phi_model* model, int32_t index, double value);
+
+/**
+ * Add (or replace) a quantity's function from a fit (builder): model @p fit_model of @p fit
+ * (::PB_MODEL_BEST for the one AIC selected), kept exactly as fitted - its internal parameters
+ * and covariance - so the model gives pb_fit_eval()'s values. The fit's x must be sigma in units
+ * of @p x_unit metres (1e-3 when x is sigma in mm) and its y the quantity in SI units at the
+ * model's d_mean. The fitted range is that of the fit's x.
+ * @return ::PB_ERR_OUT_OF_RANGE for a model that was not fitted or is degenerate
+ */
+PB_API pb_status pb_phi_model_add_fit(pb_phi_model* model, int32_t quantity, const pb_fit* fit,
+                                      int32_t fit_model, double x_unit);
+
+/**
+ * Add (or replace) a quantity's function from printed parameters (builder), e.g. a published
+ * function: y = f(x; params) with x = sigma / x_unit (so sigma in mm for x_unit = 1e-3) and y the
+ * quantity in SI units at the model's d_mean.
+ * @param fit_model   1..6;  @param n_params  pb_model_param_count(fit_model)
+ * @param params      n_params finite values (M4/M5: a line, p3 = 0, is not accepted)
+ * @param covariance  NULL (unknown), or n_params^2 values, row-major, symmetric positive definite
+ * @param x_min, x_max  the range of x it holds on, x_min <= x_max, x_min > 0 for M5/M6
+ * @param n_points    number of points it was fitted to, 0 when not known
+ */
+PB_API pb_status pb_phi_model_add_function(pb_phi_model* model, int32_t quantity, int32_t fit_model,
+                                           int32_t n_params, const double* params,
+                                           const double* covariance, double x_unit, double x_min,
+                                           double x_max, int64_t n_points);
+
+/**
+ * Write a model as JSON in the current format_version (docs/runtime.md); the file is written to
+ * a temporary name and renamed, so it is never left half-written, and reads back bit for bit.
+ * @return ::PB_ERR_OUT_OF_RANGE for a model without functions
+ */
+PB_API pb_status pb_phi_model_write(const pb_phi_model* model, const char* path);
+
+/** Number of quantities a model can hold (== PB_PHI_COUNT). */
+PB_API int32_t pb_phi_quantity_count(void);
+/** Key of a quantity, e.g. "S0_carman" (the model file's key); NULL if out of range. */
+PB_API const char* pb_phi_quantity_key(int32_t index);
+/** SI unit of a quantity, e.g. "1/m"; NULL if out of range. */
+PB_API const char* pb_phi_quantity_unit(int32_t index);
+/** Length power p of a quantity's dimension (its value scales as d_mean^p): -1 for 1/m, 2 for m^2. */
+PB_API pb_status pb_phi_quantity_length_power(int32_t index, int32_t* power);
+/** Number of setup values (== PB_PHI_SETUP_COUNT). */
+PB_API int32_t pb_phi_setup_value_count(void);
+/** Key of a setup value, e.g. "d_mean"; NULL if out of range. */
+PB_API const char* pb_phi_setup_key(int32_t index);
+/** SI unit of a setup value; NULL if out of range. */
+PB_API const char* pb_phi_setup_unit(int32_t index);
 
 /**@}*/
 
