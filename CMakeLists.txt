@@ -67,6 +67,8 @@ set(CGAL_DATA_DIR "unused")
 find_package(CGAL 5 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+# The CLI's SHA-256 of a study description in its Phi model file (Debian libssl-dev).
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 find_package(Threads REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 if(PB_WITH_MPI)

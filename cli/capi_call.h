@@ -82,4 +82,9 @@ struct PoreResultDeleter {
 };
 using PoreResultPtr = std::unique_ptr<pb_pore_result, PoreResultDeleter>;
 
+struct PhiModelDeleter {
+  void operator()(pb_phi_model* m) const { pb_phi_model_destroy(m); }
+};
+using PhiModelPtr = std::unique_ptr<pb_phi_model, PhiModelDeleter>;
+
 }  // namespace pb::cli

@@ -23,6 +23,9 @@ void add_study_command(CLI::App& app) {
   s->add_option("--jobs", o->jobs, "beds at a time on this process (0 = one per core)")->capture_default_str();
   s->add_flag("--quiet", o->quiet, "no progress on stderr");
   s->add_flag("--json", o->json, "print a JSON summary");
+  s->add_flag("--model-only", o->model_only,
+              "only write the Phi model files (model.json, docs/runtime.md) of a study whose beds are all done, "
+              "from their records (e.g. a folder of porebed 0.3.0); runs no bed");
   s->callback([what, o] {
     const int status = run_study(load_study(*what), *o);
     if (status != 0) std::exit(status);

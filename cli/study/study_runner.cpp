@@ -23,6 +23,7 @@
 #include "study_bed.h"
 #include "study_ranks.h"
 #include "study_report.h"
+#include "study_model.h"
 #include "study_results.h"
 #include "util/atomic_file.h"
 
@@ -110,11 +111,28 @@ unsigned usable_cores() {
   return std::max(1u, std::thread::hardware_concurrency());
 }
 
+// --model-only: the model files of a finished study folder, from its records (docs/study.md).
+int write_models_only(const StudyConfig& c, const StudyRunOptions& o) {
+  struct stat info {};
+  if (::stat((o.out + "/study.json").c_str(), &info) != 0)
+    throw std::runtime_error("'" + o.out + "' holds no study (no study.json): --model-only needs a study folder");
+  claim_folder(c, o.out, false);  // refuses a folder of another description
+  write_study_models_only(c, study_beds(c), o.out);
+  if (o.json) {
+    std::cout << nlohmann::json({{"name", c.name}, {"out", o.out}, {"model_only", true}}).dump(2) << "\n";
+  } else if (!o.quiet) {
+    std::printf("porebed study %s: model files written in %s/ from the records of its beds\n", c.name.c_str(),
+                o.out.c_str());
+  }
+  return 0;
+}
+
 }  // namespace
 
 int run_study(const StudyConfig& c, const StudyRunOptions& o) {
   check_bed_options(c);
   Ranks ranks = Ranks::from_environment();
+  if (o.model_only) return ranks.rank() == 0 ? write_models_only(c, o) : 0;
   const std::string& out = o.out;
   make_folder(out);
   require_writable(out);
@@ -254,12 +272,12 @@ int run_study(const StudyConfig& c, const StudyRunOptions& o) {
   if (o.json) {
     nlohmann::json summary = {{"name", c.name}, {"out", out}, {"beds", beds.size()}, {"ran_here", pending.size()},
                               {"ranks", ranks.size()}, {"seconds", seconds}};
-    for (const char* f : {"results.csv", "fits.json", "sensitivity.csv", "closures.csv", "report.html"})
+    for (const char* f : {"results.csv", "fits.json", "sensitivity.csv", "closures.csv", "model.json", "report.html"})
       summary["files"].push_back(out + "/" + f);
     std::cout << summary.dump(2) << "\n";
   } else {
     std::printf("porebed study %s: %zu beds (%zu run now%s) in %.1f s; results in %s/ (report.html, results.csv, "
-                "fits.json, sensitivity.csv, closures.csv)\n", c.name.c_str(), beds.size(), pending.size(),
+                "fits.json, sensitivity.csv, closures.csv, model.json)\n", c.name.c_str(), beds.size(), pending.size(),
                 ranks.size() > 1 ? " by rank 0" : "", seconds, out.c_str());
   }
   return 0;

@@ -13,6 +13,7 @@ struct StudyRunOptions {
   int jobs = 0;        // beds at a time on this process (0: one per core)
   bool quiet = false;  // no progress on stderr
   bool json = false;   // a JSON summary on stdout
+  bool model_only = false;  // only (re)write the Phi model files of a finished study (no bed runs)
 };
 
 // Returns the process exit status: 0 done, 1 failed, 130 stopped by a signal (resumable).

@@ -3,6 +3,7 @@
 bed file, SIGKILL and SIGINT mid-run, a folder holding another study, bad descriptions.
 Usage: test_study.py PorebedBinary SourceDir"""
 import csv
+import hashlib
 import json
 import math
 import os
@@ -29,6 +30,14 @@ def pore_summary_keys():
     """The keys of pb_permeability's summary, in order (capi/lists/pore_summary.txt)."""
     with open(os.path.join(SOURCE, "capi", "lists", "pore_summary.txt")) as f:
         return [line.split()[1] for line in f if line.strip() and not line.startswith("#")]
+
+
+def table2(model, p, x):
+    """A model of the paper's Table 2 in its printed form."""
+    return {"M1": lambda: p[0] + p[1] * x, "M2": lambda: p[0] + p[1] * x + p[2] * x * x,
+            "M3": lambda: p[0] + p[1] * x + p[2] * x * x + p[3] * x ** 3,
+            "M4": lambda: p[0] + p[1] * math.exp(p[2] * x), "M5": lambda: p[0] + p[1] * x ** p[2],
+            "M6": lambda: p[0] + p[1] / x}[model]()
 
 
 def run(*args, **kwargs):
@@ -63,7 +72,8 @@ class Study(unittest.TestCase):
         return os.path.join(self.tmp, name)
 
     def test_writes_every_file(self):
-        for name in ["study.json", "results.csv", "fits.json", "sensitivity.csv", "closures.csv", "report.html"]:
+        for name in ["study.json", "results.csv", "fits.json", "sensitivity.csv", "closures.csv", "model.json",
+                     "report.html"]:
             self.assertTrue(os.path.isfile(os.path.join(self.reference, name)), name)
         rows = results(self.reference)
         self.assertEqual(len(rows), 5)
@@ -86,7 +96,7 @@ class Study(unittest.TestCase):
             self.assertAlmostEqual(float(row["direct_porosity"]), 0.45, places=12)
         with open(os.path.join(self.reference, "closures.csv")) as f:
             laws = {r["law"] for r in csv.DictReader(f)}
-        self.assertEqual(laws, {"kozeny_carman", "kozeny_carman_paper", "ergun"})
+        self.assertEqual(laws, {"kozeny_carman", "kozeny_carman_paper", "ergun", "network_ergun"})
         self.assertEqual(self.summary["beds"], 5)
 
     def test_closure_check(self):
@@ -134,6 +144,82 @@ class Study(unittest.TestCase):
             tabulated = {r["quantity"] for r in csv.DictReader(f)}
         self.assertIn("K", tabulated)
         self.assertNotIn("K_over_ergun", tabulated)
+
+    def test_model_json_gives_the_closures_and_the_fits(self):
+        """Issue 15: the model loaded from model.json gives closures.csv (computed from the fits
+        directly) at every sigma to 1e-12, its Phi values are the fits', and it names its study."""
+        model_path = os.path.join(self.reference, "model.json")
+        with open(model_path) as f:
+            model = json.load(f)
+        self.assertEqual(model["format"], "porebed-phi-model")
+        self.assertEqual(model["format_version"], 1)
+        with open(os.path.join(self.reference, "study.json"), "rb") as f:
+            self.assertEqual(model["source"]["sha256"], hashlib.sha256(f.read()).hexdigest())
+        setup = model["setup"]
+        self.assertEqual((setup["d_mean"], setup["porosity"], setup["n_particles"], setup["n_fractions"]),
+                         (0.006072, 0.45, 600, 101))
+        self.assertEqual((setup["set"], setup["expansion_factor"], setup["seeds"], setup["beds"]), ("B", 0.001, 1, 5))
+        self.assertEqual((setup["container"], setup["ptm_variant"], setup["pore_walls"]), ("walls", "S0", "slip"))
+        with open(os.path.join(self.reference, "fits.json")) as f:
+            fits = json.load(f)["sets"]["B"]["quantities"]
+        # Every fitted quantity is in the model with its selected model and the fit's points.
+        for name, q in fits.items():
+            self.assertIn(name, model["quantities"], name)
+            self.assertEqual(model["quantities"][name]["model"], q["best"], name)
+            self.assertEqual(model["quantities"][name]["points"], len(q["x"]), name)
+            n = len(model["quantities"][name]["params"])
+            cov = model["quantities"][name]["covariance"]
+            self.assertEqual((len(cov), len(cov[0])), (n, n), name)
+        with open(os.path.join(self.reference, "closures.csv")) as f:
+            closures = list(csv.DictReader(f))
+        law_option = {"kozeny_carman": "kozeny-carman", "kozeny_carman_paper": "kozeny-carman-paper",
+                      "ergun": "ergun", "network_ergun": "network-ergun"}
+        for row in closures:
+            sigma = "%.17gmm" % float(row["sigma_mm"])
+            r = subprocess.run([POREBED, "closure", "--model", model_path, "--sigma", sigma, "--law",
+                                law_option[row["law"]], "--json"], capture_output=True, text=True)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            got = json.loads(r.stdout)
+            for key in ["A", "B", "K", "d", "f"]:
+                want = float(row[key])
+                self.assertLessEqual(abs(got[key] - want), 1e-12 * abs(want), (row["law"], row["sigma_mm"], key))
+            for key in ["porosity", "S0_carman"]:
+                self.assertLessEqual(abs(got[key] - float(row[key])), 1e-12 * float(row[key]), (row["sigma_mm"], key))
+            r = subprocess.run([POREBED, "model", model_path, "--sigma", sigma, "--json"], capture_output=True,
+                               text=True)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            values = json.loads(r.stdout)["values"]
+            for key in ["porosity", "S0_carman", "tau"]:  # closures.csv holds these fits' values
+                want = float(row[key])
+                self.assertLessEqual(abs(values[key]["value"] - want), 1e-12 * abs(want), (row["sigma_mm"], key))
+                self.assertGreater(values[key]["sd"], 0, key)
+            # The printed parameters in x = sigma/d_mean give every quantity's fit in mm (paper form).
+            for name, q in fits.items():
+                best = next(m for m in q["models"] if m["model"] == q["best"])
+                want = table2(best["model"], best["params"], float(row["sigma_mm"]))
+                self.assertLessEqual(abs(values[name]["value"] - want), 1e-9 * abs(want), (name, row["sigma_mm"]))
+
+    def test_model_only_rewrites_the_model_from_the_records(self):
+        """`--model-only` on a folder without model.json (as porebed 0.3.0 left it) writes the same file
+        without running a bed; an unfinished folder is refused."""
+        folder = self.folder("model_only")
+        shutil.copytree(self.reference, folder)
+        os.remove(os.path.join(folder, "model.json"))
+        stamps = {b: os.stat(os.path.join(folder, "beds", b, "record.json")).st_mtime_ns for b in bed_folders(folder)}
+        r = run(TINY, "--out", folder, "--model-only")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        with open(os.path.join(folder, "model.json"), "rb") as a, open(os.path.join(self.reference, "model.json"),
+                                                                       "rb") as b:
+            self.assertEqual(a.read(), b.read())
+        for b, stamp in stamps.items():
+            self.assertEqual(os.stat(os.path.join(folder, "beds", b, "record.json")).st_mtime_ns, stamp)
+        os.remove(os.path.join(folder, "beds", bed_folders(folder)[2], "record.json"))
+        r = run(TINY, "--out", folder, "--model-only")
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn("not complete", r.stderr)
+        r = run(TINY, "--out", self.folder("nothing_here"), "--model-only")
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn("no study", r.stderr)
 
     def test_older_records_get_only_the_permeability(self):
         """A folder of a porebed before the permeability step: no "permeability" key in study.json, no
