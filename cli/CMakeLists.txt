@@ -6,14 +6,20 @@ add_executable(porebed_cli
   csv_table.cpp
   fit_command.cpp
   closure_command.cpp
+  model_command.cpp
+  phi_model_source.cpp
+  openfoam_file.cpp
   bed_command.cpp
   progress.cpp
   tortuosity_command.cpp
   permeability_command.cpp
   fit_json.cpp
+  sha256.cpp
   study_command.cpp
   study/study_config.cpp
   study/study_bed.cpp
+  study/study_fits.cpp
+  study/study_model.cpp
   study/study_results.cpp
   study/study_runner.cpp
   study/study_ranks.cpp
@@ -26,6 +32,6 @@ add_executable(porebed_cli
 target_include_directories(porebed_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/lib)
 set_target_properties(porebed_cli PROPERTIES OUTPUT_NAME porebed
                       INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
-target_link_libraries(porebed_cli PRIVATE porebed CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(porebed_cli PRIVATE porebed CLI11::CLI11 nlohmann_json::nlohmann_json OpenSSL::Crypto)
 target_compile_options(porebed_cli PRIVATE -Wall -Wextra)
 install(TARGETS porebed_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

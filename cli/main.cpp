@@ -8,6 +8,7 @@
 #include "closure_command.h"
 #include "direct_command.h"
 #include "fit_command.h"
+#include "model_command.h"
 #include "permeability_command.h"
 #include "porebed/porebed.h"
 #include "study_command.h"
@@ -20,6 +21,7 @@ int main(int argc, char** argv) {
   pb::cli::add_direct_command(app);
   pb::cli::add_fit_command(app);
   pb::cli::add_closure_command(app);
+  pb::cli::add_model_command(app);
   pb::cli::add_bed_command(app);
   pb::cli::add_tortuosity_command(app);
   pb::cli::add_permeability_command(app);

@@ -57,6 +57,9 @@ ALLOWED = {
     "pb_ptm_summary_value_count": "no argument",
     "pb_pore_option_count": "no argument",
     "pb_pore_summary_value_count": "no argument",
+    "pb_phi_model_builtin_count": "no argument",
+    "pb_phi_quantity_count": "no argument",
+    "pb_phi_setup_value_count": "no argument",
 }
 
 # Per binding: symbols that binding wraps only in functions without an argument that could be

@@ -1,0 +1,12 @@
+// A complete constant/porosityProperties file for OpenFOAM: the FoamFile header, then the
+// DarcyForchheimer entries of pb_closure_openfoam_entry(), one per cell zone.
+#pragma once
+
+#include <string>
+
+namespace pb::cli {
+
+// `comment` (one or more lines, without "//") goes below the header, to say what made the file.
+std::string porosity_properties_file(const std::string& comment, const std::string& entries);
+
+}  // namespace pb::cli
