@@ -44,7 +44,11 @@ pb::ClosureCoefficients law_coefficients(int32_t law, double porosity, double d3
     default:
       throw pb::Error(pb::ErrorKind::OutOfRange,
                       "law = " + std::to_string(law) +
-                          " is out of range; it must be PB_LAW_ERGUN (0) .. PB_LAW_KOZENY_CARMAN_PAPER (4)");
+                          " is out of range; it must be PB_LAW_ERGUN (0) .. PB_LAW_KOZENY_CARMAN_PAPER (4)" +
+                          (law >= PB_LAW_NETWORK_ERGUN && law <= PB_LAW_NETWORK_MACDONALD_ROUGH
+                               ? " (the network-calibrated laws take A = 1/K(sigma) from a Phi model: "
+                                 "pb_phi_model_closure)"
+                               : ""));
   }
 }
 

@@ -36,9 +36,9 @@ int core_quantity(int32_t index) {
   return map[static_cast<std::size_t>(index)];
 }
 
-int require_quantity(int32_t quantity) {
+int require_quantity(int32_t quantity, const char* name = "quantity") {
   if (quantity < 0 || quantity >= PB_PHI_COUNT)
-    throw pb::Error(pb::ErrorKind::OutOfRange, "quantity = " + std::to_string(quantity) +
+    throw pb::Error(pb::ErrorKind::OutOfRange, std::string(name) + " = " + std::to_string(quantity) +
                                                    " is out of range; it must be 0.." + std::to_string(PB_PHI_COUNT - 1) +
                                                    " (a pb_phi_quantity)");
   const int q = core_quantity(quantity);
@@ -62,6 +62,13 @@ pb::phi::Law require_law(int32_t law) {
                     "law = " + std::to_string(law) +
                         " is out of range; it must be PB_LAW_ERGUN (0) .. PB_LAW_NETWORK_MACDONALD_ROUGH (7)");
   return static_cast<pb::phi::Law>(law);
+}
+
+// A Table 2 model number, named as the argument (the core's check calls it "model").
+void require_fit_model(int32_t fit_model, bool best_allowed) {
+  if ((best_allowed && fit_model == PB_MODEL_BEST) || (fit_model >= PB_MODEL_M1 && fit_model <= PB_MODEL_M6)) return;
+  throw pb::Error(pb::ErrorKind::OutOfRange, "fit_model = " + std::to_string(fit_model) + " is out of range; it must be " +
+                                                 (best_allowed ? "PB_MODEL_BEST (0) or " : "") + "1..6 (M1..M6 of Table 2)");
 }
 
 bool require_flags(int32_t flags) {
@@ -92,7 +99,6 @@ extern "C" {
 pb_status pb_phi_model_load(const char* path, pb_phi_model** out) {
   return guarded(__func__, [&] {
     require_pointer(out, "out");
-    *out = nullptr;
     require_pointer(path, "path");
     std::vector<std::string> skipped;
     PhiModel m = pb::phi::read_model_file(path, skipped);
@@ -107,7 +113,6 @@ pb_status pb_phi_model_load(const char* path, pb_phi_model** out) {
 pb_status pb_phi_model_builtin(const char* name, pb_phi_model** out) {
   return guarded(__func__, [&] {
     require_pointer(out, "out");
-    *out = nullptr;
     require_pointer(name, "name");
     PhiModel m = pb::phi::builtin_model(name);
     m.text[static_cast<std::size_t>(pb::phi::Text::Producer)] = producer() + " (built in)";
@@ -260,7 +265,6 @@ pb_status pb_phi_model_closure_cells(const pb_phi_model* model, int32_t law, int
 pb_status pb_phi_model_create(double d_mean, pb_phi_model** out) {
   return guarded(__func__, [&] {
     require_pointer(out, "out");
-    *out = nullptr;
     PhiModel m(d_mean);
     m.text[static_cast<std::size_t>(pb::phi::Text::Producer)] = producer();
     m.text[static_cast<std::size_t>(pb::phi::Text::Origin)] = "created";
@@ -294,6 +298,7 @@ pb_status pb_phi_model_add_fit(pb_phi_model* model, int32_t quantity, const pb_f
     const int q = require_quantity(quantity);
     pb::capi::require_handle(fit, "fit");
     const pb::fit::FitResult& r = fit->result;
+    require_fit_model(fit_model, true);
     int chosen = fit_model;
     if (fit_model == PB_MODEL_BEST) {
       if (r.best == 0)
@@ -311,7 +316,7 @@ pb_status pb_phi_model_add_function(pb_phi_model* model, int32_t quantity, int32
   return guarded(__func__, [&] {
     PhiModel& m = model_of(model);
     const int q = require_quantity(quantity);
-    pb::fit::require_model(fit_model);  // names the model before n_params is compared with it
+    require_fit_model(fit_model, false);  // named before n_params is compared with it
     const int32_t k = pb_model_param_count(fit_model);
     if (n_params != k)
       throw pb::Error(pb::ErrorKind::OutOfRange, "n_params = " + std::to_string(n_params) + " is out of range; M" +
@@ -348,7 +353,7 @@ const char* pb_phi_quantity_unit(int32_t index) {
 pb_status pb_phi_quantity_length_power(int32_t index, int32_t* power) {
   return guarded(__func__, [&] {
     require_pointer(power, "power");
-    const int q = require_quantity(index);
+    const int q = require_quantity(index, "index");
     *power = pb::phi::quantities()[static_cast<std::size_t>(q)].length_power;
   });
 }

@@ -98,6 +98,8 @@ int32_t cancel_at_once(void*, double, const char*) { return 1; }
 // tangent to it (as tests/capi/test_pore_api.cpp): every PTM path is ok, the pore network has no
 // ties, and both run in milliseconds.
 constexpr double kRadius = 1e-3;
+// The reference mean diameter of the Phi models the matrix builds (the paper's d_e).
+constexpr double phi_reference_d = 6.072e-3;
 
 std::vector<double> lattice(int nx, int ny, int nz) {
   std::vector<double> c;
@@ -160,6 +162,8 @@ struct World {
   pb_ptm_result* ptm_result = nullptr;  // 3 x 3 grid with polylines
   pb_ptm_result* ptm_plain = nullptr;   // 2 x 2 grid without polylines
   pb_pore_result* pore_result = nullptr;
+  pb_phi_model* phi = nullptr;    // porosity, S0_carman (both paper-A's, with a covariance) and K
+  pb_phi_model* paper = nullptr;  // the built-in paper-A (no K)
 
   // Recorded answers.
   int64_t psd_bins = 0;
@@ -175,10 +179,14 @@ struct World {
   int64_t pores = 0, throats = 0;
   int64_t openfoam_length = 0;
   int64_t default_limit = 0;
+  std::string phi_text;
+  int32_t phi_quantities = 0;
+  double phi_lo = 0, phi_hi = 0;
 
   // Paths.
   std::string dir, folder, missing, not_a_bed, empty_file, bad_line;
   std::string out_csv, out_vtk, out_svg, missing_csv;
+  std::string model_file, model_truncated, model_newer, out_model;
 
   std::vector<double> scratch = std::vector<double>(4096, kPoison);
 
@@ -262,6 +270,32 @@ struct World {
     out_csv = file("out.csv");
     out_vtk = file("out.vtk");
     out_svg = file("out.svg");
+
+    // Phi models: paper-A, and a model of three functions (M2 porosity with a covariance, M4 S0,
+    // M1 K) written to a file; the file truncated, and with a newer format_version.
+    ASSERT_EQ(pb_phi_model_builtin("paper-A", &paper), PB_OK);
+    ASSERT_EQ(pb_phi_model_create(phi_reference_d, &phi), PB_OK);
+    const double porosity[3] = {0.4124, -0.0005, -0.0013}, cov[9] = {1e-8, 0, 0, 0, 1e-8, 0, 0, 0, 1e-8};
+    const double s0[3] = {1001, -9.6, 2}, k[2] = {6.5e-9, 1e-10};
+    ASSERT_EQ(pb_phi_model_add_function(phi, PB_PHI_POROSITY, 2, 3, porosity, cov, 1e-3, 0.0001, 1.15, 25), PB_OK);
+    ASSERT_EQ(pb_phi_model_add_function(phi, PB_PHI_S0_CARMAN, 4, 3, s0, nullptr, 1e-3, 0.0001, 1.15, 25), PB_OK);
+    ASSERT_EQ(pb_phi_model_add_function(phi, PB_PHI_K, 1, 2, k, nullptr, 1e-3, 0.0001, 1.15, 25), PB_OK);
+    ASSERT_EQ(pb_phi_model_set_text(phi, PB_PHI_FIELD_NAME, "survivor"), PB_OK);
+    phi_text = pb_phi_model_text(phi, PB_PHI_FIELD_NAME);
+    ASSERT_EQ(pb_phi_model_info(phi, nullptr, &phi_quantities, &phi_lo, &phi_hi), PB_OK);
+    model_file = file("model.json");
+    model_truncated = file("model-truncated.json");
+    model_newer = file("model-newer.json");
+    out_model = file("out-model.json");
+    ASSERT_EQ(pb_phi_model_write(phi, model_file.c_str()), PB_OK) << pb_last_error();
+    std::ifstream in(model_file);
+    std::stringstream whole;
+    whole << in.rdbuf();
+    const std::string json = whole.str();
+    std::ofstream(model_truncated) << json.substr(0, json.size() / 2);
+    std::string newer = json;
+    newer.replace(newer.find("\"format_version\": 1"), 19, "\"format_version\": 2");
+    std::ofstream(model_newer) << newer;
   }
 
   void record_options() {
@@ -320,11 +354,21 @@ struct World {
          !same_bits(ps, pore_summary)))
       bad.push_back("pore result");
     if (pb_memory_limit() != default_limit) bad.push_back("memory limit (not restored)");
+    int32_t q = -1;
+    double lo = -1, hi = -1;
+    const char* name = pb_phi_model_text(phi, PB_PHI_FIELD_NAME);
+    if (pb_phi_model_info(phi, nullptr, &q, &lo, &hi) != PB_OK || q != phi_quantities || lo != phi_lo ||
+        hi != phi_hi || name == nullptr || phi_text != name)
+      bad.push_back("phi model");
+    if (pb_phi_model_info(paper, nullptr, &q, nullptr, nullptr) != PB_OK || q != 17) bad.push_back("paper-A");
     return bad;
   }
 
   // Also run by the destructor, so that a fatal failure half-way leaves nothing behind.
   void tear_down() {
+    pb_phi_model_destroy(phi);
+    pb_phi_model_destroy(paper);
+    phi = paper = nullptr;
     pb_pore_result_destroy(pore_result);
     pb_ptm_result_destroy(ptm_plain);
     pb_ptm_result_destroy(ptm_result);
@@ -339,7 +383,9 @@ struct World {
     pore_result = nullptr, ptm_plain = ptm_result = nullptr, pore = nullptr, ptm = nullptr, rem = nullptr;
     bed_periodic = bed_empty = bed = nullptr, fit = nullptr, psd = nullptr;
     if (dir.empty()) return;
-    for (const std::string& f : {not_a_bed, empty_file, bad_line, out_csv, out_vtk, out_svg}) std::remove(f.c_str());
+    for (const std::string& f : {not_a_bed, empty_file, bad_line, out_csv, out_vtk, out_svg, model_file, model_truncated,
+                                 model_newer, out_model})
+      std::remove(f.c_str());
     rmdir(folder.c_str());
     rmdir(dir.c_str());
     dir.clear();
@@ -408,6 +454,12 @@ pb_ptm_result* dead_ptm_result(const World& w) {
   EXPECT_EQ(pb_tortuosity_grid(w.bed, 1, 1, nullptr, nullptr, nullptr, 0, nullptr, 0, nullptr, &r), PB_OK);
   pb_ptm_result_destroy(r);
   return r;
+}
+pb_phi_model* dead_phi_model() {
+  pb_phi_model* m = nullptr;
+  EXPECT_EQ(pb_phi_model_builtin("paper-B", &m), PB_OK);
+  pb_phi_model_destroy(m);
+  return m;
 }
 pb_pore_result* dead_pore_result(const World& w) {
   pb_pore_result* r = nullptr;
@@ -1857,6 +1909,371 @@ std::vector<Case> build_table(World& w) {
               {-1, PB_PORE_SUMMARY_COUNT, kI32Max});
   t.bad_index("pb_pore_summary_unit", [](int32_t i) { return pb_pore_summary_unit(i) == nullptr; }, {-1, PB_PORE_SUMMARY_COUNT});
 
+  // ---- Phi models (docs/runtime.md) -------------------------------------------------------------
+  const std::vector<int64_t> bad_quantities = {-1, PB_PHI_COUNT, kI32Min, kI32Max};
+  const std::string quantity_rule = "0.." + std::to_string(PB_PHI_COUNT - 1);
+  const std::string phi_law_rule = "PB_LAW_ERGUN (0) .. PB_LAW_NETWORK_MACDONALD_ROUGH (7)";
+  auto phi_call = [](const std::function<pb_status(pb_phi_model**)>& call) {
+    return creates<pb_phi_model>(call, pb_phi_model_destroy);
+  };
+  // pb_fit_covariance, the fit getter the models are built from.
+  t.handle<const pb_fit>("pb_fit_covariance", "fit", "pb_fit", dead_fit,
+                         [&w](const pb_fit* f) { return pb_fit_covariance(f, 1, 4096, w.scratch.data()); });
+  t.ints("pb_fit_covariance", "model", [&w](int64_t m) { return pb_fit_covariance(w.fit, int32_t(m), 4096, w.scratch.data()); },
+         bad_models, model_rule);
+  t.add("pb_fit_covariance", "model = 6 (not fitted)", [&w] { return pb_fit_covariance(w.fit, 6, 4096, w.scratch.data()); },
+        PB_ERR_OUT_OF_RANGE, "model = M6 was not fitted");
+  t.capacities("pb_fit_covariance", "capacity", "covariance", w.fit_k * w.fit_k, true,
+               [&w](int64_t c, double* b) { return pb_fit_covariance(w.fit, PB_MODEL_BEST, int32_t(c), b); });
+
+  auto load = [phi_call](const char* path) { return phi_call([=](pb_phi_model** o) { return pb_phi_model_load(path, o); }); };
+  t.add("pb_phi_model_load", "path = NULL", [=] { return load(nullptr); }, PB_ERR_NULL_POINTER, "path is NULL");
+  t.add("pb_phi_model_load", "out = NULL", [&w] { return pb_phi_model_load(w.model_file.c_str(), nullptr); },
+        PB_ERR_NULL_POINTER, "out is NULL");
+  t.add("pb_phi_model_load", "path = \"\"", [=] { return load(""); }, PB_ERR_IO, "cannot open ''");
+  t.add("pb_phi_model_load", "path = a folder", [=, &w] { return load(w.folder.c_str()); }, PB_ERR_IO, "a-folder");
+  t.add("pb_phi_model_load", "path = a missing file", [=, &w] { return load(w.missing.c_str()); }, PB_ERR_IO,
+        "no/such/folder");
+  t.add("pb_phi_model_load", "a text file that is not JSON", [=, &w] { return load(w.not_a_bed.c_str()); }, PB_ERR_PARSE,
+        "not valid JSON");
+  t.add("pb_phi_model_load", "an empty file", [=, &w] { return load(w.empty_file.c_str()); }, PB_ERR_PARSE,
+        "not valid JSON");
+  t.add("pb_phi_model_load", "a truncated model file", [=, &w] { return load(w.model_truncated.c_str()); }, PB_ERR_PARSE,
+        "model-truncated.json|not valid JSON");
+  t.add("pb_phi_model_load", "format_version 2 (newer)", [=, &w] { return load(w.model_newer.c_str()); },
+        PB_ERR_UNSUPPORTED, "format_version 2 is newer");
+  t.add("pb_phi_model_load", "a model file (must succeed)", [=, &w] { return load(w.model_file.c_str()); }, PB_OK, "");
+  auto builtin = [phi_call](const char* name) {
+    return phi_call([=](pb_phi_model** o) { return pb_phi_model_builtin(name, o); });
+  };
+  t.add("pb_phi_model_builtin", "name = NULL", [=] { return builtin(nullptr); }, PB_ERR_NULL_POINTER, "name is NULL");
+  t.add("pb_phi_model_builtin", "out = NULL", [] { return pb_phi_model_builtin("paper-A", nullptr); }, PB_ERR_NULL_POINTER,
+        "out is NULL");
+  for (const char* name : {"", "paper-C", "paper-a", "Paper-A "})
+    t.add("pb_phi_model_builtin", std::string("name = \"") + name + "\"", [=] { return builtin(name); },
+          PB_ERR_OUT_OF_RANGE, "is not a built-in model|paper-A");
+  t.bad_index("pb_phi_model_builtin_name", [](int32_t i) { return pb_phi_model_builtin_name(i) == nullptr; },
+              {-1, pb_phi_model_builtin_count(), kI32Max});
+  t.destroy<pb_phi_model>("pb_phi_model_destroy", pb_phi_model_destroy, dead_phi_model, w.fit);
+
+  t.handle<const pb_phi_model>("pb_phi_model_info", "model", "pb_phi_model", dead_phi_model,
+                               [](const pb_phi_model* m) { return pb_phi_model_info(m, nullptr, nullptr, nullptr, nullptr); },
+                               false, w.bed);
+  t.add("pb_phi_model_info", "every out-pointer NULL (allowed)",
+        [&w] { return pb_phi_model_info(w.phi, nullptr, nullptr, nullptr, nullptr); }, PB_OK, "");
+  auto text = [](const pb_phi_model* m, int32_t field) { return pb_phi_model_text(m, field) == nullptr ? kSentinel : PB_OK; };
+  t.add("pb_phi_model_text", "model = NULL", [=] { return text(nullptr, PB_PHI_FIELD_NAME); }, kSentinel, "model is NULL");
+  t.add("pb_phi_model_text", "model destroyed", [=] { return text(dead_phi_model(), PB_PHI_FIELD_NAME); }, kSentinel,
+        "model is not a live pb_phi_model");
+  t.add("pb_phi_model_text", "model not from porebed", [=] { return text(foreign<pb_phi_model>(), 0); }, kSentinel,
+        "model is not a live pb_phi_model");
+  for (int32_t f : {-1, PB_PHI_FIELD_ORIGIN + 1, kI32Max})
+    t.add("pb_phi_model_text", "field = " + std::to_string(f), [=, &w] { return text(w.phi, f); }, kSentinel,
+          "field = " + std::to_string(f) + " is out of range|PB_PHI_FIELD_NAME (0) .. PB_PHI_FIELD_ORIGIN (9)");
+  t.handle<const pb_phi_model>("pb_phi_model_get_setup", "model", "pb_phi_model", dead_phi_model, [&w](const pb_phi_model* m) {
+    return pb_phi_model_get_setup(m, PB_PHI_SETUP_COUNT, w.scratch.data());
+  });
+  t.capacities("pb_phi_model_get_setup", "capacity", "values", PB_PHI_SETUP_COUNT, true,
+               [&w](int64_t c, double* b) { return pb_phi_model_get_setup(w.phi, int32_t(c), b); });
+  t.handle<const pb_phi_model>("pb_phi_model_quantity", "model", "pb_phi_model", dead_phi_model, [](const pb_phi_model* m) {
+    return pb_phi_model_quantity(m, PB_PHI_POROSITY, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr);
+  });
+  t.ints("pb_phi_model_quantity", "quantity", [&w](int64_t q) {
+    return pb_phi_model_quantity(w.phi, int32_t(q), nullptr, nullptr, nullptr, nullptr, nullptr, nullptr);
+  }, bad_quantities, quantity_rule);
+  t.handle<const pb_phi_model>("pb_phi_model_params", "model", "pb_phi_model", dead_phi_model, [&w](const pb_phi_model* m) {
+    return pb_phi_model_params(m, PB_PHI_POROSITY, 16, w.scratch.data(), 16, w.scratch.data() + 16);
+  });
+  t.ints("pb_phi_model_params", "quantity", [&w](int64_t q) {
+    return pb_phi_model_params(w.phi, int32_t(q), 16, w.scratch.data(), 16, w.scratch.data() + 16);
+  }, bad_quantities, quantity_rule);
+  t.add("pb_phi_model_params", "quantity = PB_PHI_TAU (not in the model)",
+        [&w] { return pb_phi_model_params(w.phi, PB_PHI_TAU, 16, w.scratch.data(), 16, w.scratch.data() + 16); },
+        PB_ERR_OUT_OF_RANGE, "quantity = tau: the model has no function for it");
+  t.capacities("pb_phi_model_params", "capacity", "", 3, true,
+               [&w](int64_t c, double* b) { return pb_phi_model_params(w.phi, PB_PHI_POROSITY, int32_t(c), b, 0, nullptr); });
+  t.capacities("pb_phi_model_params", "covariance_capacity", "", 9, true, [&w](int64_t c, double* b) {
+    std::vector<double> p(4, kPoison);
+    const pb_status st = pb_phi_model_params(w.phi, PB_PHI_POROSITY, 4, p.data(), int32_t(c), b);
+    if (st != PB_OK) EXPECT_TRUE(untouched(p)) << "params written by a failed call";
+    return st;
+  });
+  t.add("pb_phi_model_params", "both arrays NULL (allowed)",
+        [&w] { return pb_phi_model_params(w.phi, PB_PHI_POROSITY, 0, nullptr, 0, nullptr); }, PB_OK, "");
+
+  // Evaluation: the distribution, the flags, the capacity; the range policy.
+  const double phi_d = 6.072e-3, phi_s = 0.5e-3;
+  auto phi_eval = [&w](const pb_phi_model* m, double dm, double sg, int32_t flags, int32_t capacity = PB_PHI_COUNT,
+                       bool with_values = true) {
+    std::vector<double> v(PB_PHI_COUNT + 1, kPoison), sd(PB_PHI_COUNT + 1, kPoison);
+    const pb_status st = pb_phi_model_eval(m, dm, sg, flags, capacity, with_values ? v.data() : nullptr, sd.data(), nullptr);
+    if (st != PB_OK) EXPECT_TRUE(untouched(v) && untouched(sd)) << "values written by a failed call";
+    (void)w;
+    return st;
+  };
+  t.handle<const pb_phi_model>("pb_phi_model_eval", "model", "pb_phi_model", dead_phi_model,
+                               [=](const pb_phi_model* m) { return phi_eval(m, phi_d, phi_s, 0); }, false, w.psd);
+  t.reals("pb_phi_model_eval", "d_mean", [=, &w](double v) { return phi_eval(w.phi, v, phi_s, 0); }, {0.0, -phi_d},
+          "it must be > 0");
+  t.reals("pb_phi_model_eval", "sigma", [=, &w](double v) { return phi_eval(w.phi, phi_d, v, 0); }, {-1e-4},
+          "it must be >= 0");
+  t.ints("pb_phi_model_eval", "flags", [=, &w](int64_t f) { return phi_eval(w.phi, phi_d, phi_s, int32_t(f)); },
+         {-1, 2, 3, kI32Max}, "it must be 0 or PB_PHI_EXTRAPOLATE (1)");
+  t.add("pb_phi_model_eval", "sigma/d_mean above the fitted range", [=, &w] { return phi_eval(w.phi, phi_d, 2e-3, 0); },
+        PB_ERR_OUT_OF_RANGE, "is outside the fitted range|sigma/d_mean in [|PB_PHI_EXTRAPOLATE");
+  t.add("pb_phi_model_eval", "sigma = 0, below the fitted range", [=, &w] { return phi_eval(w.phi, phi_d, 0, 0); },
+        PB_ERR_OUT_OF_RANGE, "is outside the fitted range");
+  t.add("pb_phi_model_eval", "above the range with PB_PHI_EXTRAPOLATE (allowed)",
+        [=, &w] { return phi_eval(w.phi, phi_d, 2e-3, PB_PHI_EXTRAPOLATE); }, PB_OK, "");
+  t.add("pb_phi_model_eval", "values = NULL", [=, &w] { return phi_eval(w.phi, phi_d, phi_s, 0, PB_PHI_COUNT, false); },
+        PB_ERR_NULL_POINTER, "values is NULL");
+  for (int32_t c : {PB_PHI_COUNT - 1, 0, -1, kI32Min})
+    t.add("pb_phi_model_eval", "capacity = " + std::to_string(c) + " (needs " + std::to_string(PB_PHI_COUNT) + ")",
+          [=, &w] { return phi_eval(w.phi, phi_d, phi_s, 0, c); }, PB_ERR_BUFFER_TOO_SMALL,
+          "capacity = " + std::to_string(c) + " is too small|>= " + std::to_string(PB_PHI_COUNT));
+
+  auto phi_closure = [](const pb_phi_model* m, int32_t law, double dm, double sg, int32_t flags, double mu, double rho,
+                        double v, int32_t capacity = PB_CLOSURE_COUNT, bool with_values = true) {
+    std::vector<double> out(PB_CLOSURE_COUNT + 1, kPoison);
+    int32_t flag = -7;
+    const pb_status st = pb_phi_model_closure(m, law, dm, sg, flags, mu, rho, v, capacity,
+                                              with_values ? out.data() : nullptr, &flag);
+    if (st != PB_OK) EXPECT_TRUE(untouched(out) && flag == -7) << "outputs written by a failed call";
+    return st;
+  };
+  t.handle<const pb_phi_model>("pb_phi_model_closure", "model", "pb_phi_model", dead_phi_model, [=](const pb_phi_model* m) {
+    return phi_closure(m, PB_LAW_ERGUN, phi_d, phi_s, 0, 1e-3, 1e3, 0.1);
+  });
+  t.ints("pb_phi_model_closure", "law", [=, &w](int64_t l) { return phi_closure(w.phi, int32_t(l), phi_d, phi_s, 0, 1e-3, 1e3, 0.1); },
+         {-1, 8, kI32Min}, phi_law_rule);
+  t.add("pb_phi_model_closure", "law = PB_LAW_NETWORK_ERGUN on paper-A (no K)",
+        [=, &w] { return phi_closure(w.paper, PB_LAW_NETWORK_ERGUN, phi_d, phi_s, 0, 1e-3, 1e3, 0.1); }, PB_ERR_UNSUPPORTED,
+        "has no function for K|network_ergun");
+  t.add("pb_phi_model_closure", "law = PB_LAW_KOZENY_CARMAN_PAPER without tau",
+        [=, &w] { return phi_closure(w.phi, PB_LAW_KOZENY_CARMAN_PAPER, phi_d, phi_s, 0, 1e-3, 1e3, 0.1); },
+        PB_ERR_UNSUPPORTED, "has no function for tau");
+  t.reals("pb_phi_model_closure", "d_mean", [=, &w](double v) { return phi_closure(w.phi, 0, v, phi_s, 0, 1e-3, 1e3, 0.1); },
+          {0.0, -phi_d}, "it must be > 0");
+  t.reals("pb_phi_model_closure", "sigma", [=, &w](double v) { return phi_closure(w.phi, 0, phi_d, v, 0, 1e-3, 1e3, 0.1); },
+          {-1e-4}, "it must be >= 0");
+  t.ints("pb_phi_model_closure", "flags", [=, &w](int64_t f) { return phi_closure(w.phi, 0, phi_d, phi_s, int32_t(f), 1e-3, 1e3, 0.1); },
+         {-1, 2}, "it must be 0 or PB_PHI_EXTRAPOLATE (1)");
+  t.reals("pb_phi_model_closure", "mu", [=, &w](double v) { return phi_closure(w.phi, 0, phi_d, phi_s, 0, v, 1e3, 0.1); },
+          {0.0, -1e-3}, "it must be > 0");
+  t.reals("pb_phi_model_closure", "rho", [=, &w](double v) { return phi_closure(w.phi, 0, phi_d, phi_s, 0, 1e-3, v, 0.1); },
+          {0.0, -1e3}, "it must be > 0");
+  t.reals("pb_phi_model_closure", "velocity", [=, &w](double v) { return phi_closure(w.phi, 0, phi_d, phi_s, 0, 1e-3, 1e3, v); },
+          {}, "");
+  t.add("pb_phi_model_closure", "sigma/d_mean above the fitted range",
+        [=, &w] { return phi_closure(w.phi, 0, phi_d, 2e-3, 0, 1e-3, 1e3, 0.1); }, PB_ERR_OUT_OF_RANGE,
+        "is outside the fitted range");
+  t.add("pb_phi_model_closure", "extrapolated until the porosity leaves (0, 1)",
+        [=, &w] { return phi_closure(w.paper, 0, phi_d, 30e-3, PB_PHI_EXTRAPOLATE, 1e-3, 1e3, 0.1); }, PB_ERR_OUT_OF_RANGE,
+        "porosity = |is outside (0, 1)|(extrapolated)");
+  t.add("pb_phi_model_closure", "values = NULL",
+        [=, &w] { return phi_closure(w.phi, 0, phi_d, phi_s, 0, 1e-3, 1e3, 0.1, PB_CLOSURE_COUNT, false); },
+        PB_ERR_NULL_POINTER, "values is NULL");
+  for (int32_t c : {PB_CLOSURE_COUNT - 1, 0, -1})
+    t.add("pb_phi_model_closure", "capacity = " + std::to_string(c) + " (needs " + std::to_string(PB_CLOSURE_COUNT) + ")",
+          [=, &w] { return phi_closure(w.phi, 0, phi_d, phi_s, 0, 1e-3, 1e3, 0.1, c); }, PB_ERR_BUFFER_TOO_SMALL,
+          "capacity = " + std::to_string(c) + " is too small");
+
+  // Cells: the inputs are checked cell by cell before anything is written.
+  auto cells = [](const pb_phi_model* m, int32_t law, int64_t n, std::vector<double> dm, std::vector<double> sg,
+                  int32_t flags, bool with_d = true, bool with_s = true, bool with_out = true) {
+    std::vector<double> d(std::max<std::size_t>(dm.size(), 1), kPoison), f(d.size(), kPoison), p(d.size(), kPoison);
+    const pb_status st = pb_phi_model_closure_cells(m, law, n, with_d ? dm.data() : nullptr, with_s ? sg.data() : nullptr,
+                                                    flags, with_out ? d.data() : nullptr, with_out ? f.data() : nullptr,
+                                                    with_out ? p.data() : nullptr, nullptr);
+    if (st != PB_OK && st != PB_ERR_OUT_OF_RANGE) EXPECT_TRUE(untouched(d) && untouched(f) && untouched(p));
+    return st;
+  };
+  const std::vector<double> cell_d = {phi_d, 3e-3, 1e-2}, cell_s = {0.1e-3, 0.2e-3, 1e-3};
+  t.handle<const pb_phi_model>("pb_phi_model_closure_cells", "model", "pb_phi_model", dead_phi_model,
+                               [=](const pb_phi_model* m) { return cells(m, 0, 3, cell_d, cell_s, 0); });
+  t.ints("pb_phi_model_closure_cells", "law", [=, &w](int64_t l) { return cells(w.phi, int32_t(l), 3, cell_d, cell_s, 0); },
+         {-1, 8, kI32Max}, phi_law_rule);
+  t.ints("pb_phi_model_closure_cells", "n", [=, &w](int64_t n) { return cells(w.phi, 0, n, cell_d, cell_s, 0); },
+         {-1, 1000000001, kI64Min}, "0..1000000000");
+  t.ints("pb_phi_model_closure_cells", "flags", [=, &w](int64_t f) { return cells(w.phi, 0, 3, cell_d, cell_s, int32_t(f)); },
+         {-1, 2}, "it must be 0 or PB_PHI_EXTRAPOLATE (1)");
+  t.add("pb_phi_model_closure_cells", "d_mean = NULL", [=, &w] { return cells(w.phi, 0, 3, cell_d, cell_s, 0, false); },
+        PB_ERR_NULL_POINTER, "d_mean is NULL");
+  t.add("pb_phi_model_closure_cells", "sigma = NULL", [=, &w] { return cells(w.phi, 0, 3, cell_d, cell_s, 0, true, false); },
+        PB_ERR_NULL_POINTER, "sigma is NULL");
+  t.add("pb_phi_model_closure_cells", "every output NULL", [=, &w] { return cells(w.phi, 0, 3, cell_d, cell_s, 0, true, true, false); },
+        PB_ERR_NULL_POINTER, "all NULL");
+  for (double v : {kNaN, kInf, -kInf})
+    t.add("pb_phi_model_closure_cells", "d_mean[1] = " + fmt(v),
+          [=, &w] { auto dm = cell_d; dm[1] = v; return cells(w.phi, 0, 3, dm, cell_s, 0); }, PB_ERR_INVALID_ARGUMENT,
+          "d_mean[1] = " + fmt(v) + " is not a finite number");
+  t.add("pb_phi_model_closure_cells", "d_mean[2] = 0", [=, &w] { auto dm = cell_d; dm[2] = 0; return cells(w.phi, 0, 3, dm, cell_s, 0); },
+        PB_ERR_OUT_OF_RANGE, "d_mean[2] = 0 is out of range");
+  t.add("pb_phi_model_closure_cells", "sigma[0] = NaN", [=, &w] { auto sg = cell_s; sg[0] = kNaN; return cells(w.phi, 0, 3, cell_d, sg, 0); },
+        PB_ERR_INVALID_ARGUMENT, "sigma[0] = NaN is not a finite number");
+  t.add("pb_phi_model_closure_cells", "sigma[1] = -1e-4", [=, &w] { auto sg = cell_s; sg[1] = -1e-4; return cells(w.phi, 0, 3, cell_d, sg, 0); },
+        PB_ERR_OUT_OF_RANGE, "sigma[1] = -0.0001 is out of range");
+  t.add("pb_phi_model_closure_cells", "cell 2 above the fitted range",
+        [=, &w] { auto sg = cell_s; sg[2] = 5e-3; return cells(w.phi, 0, 3, cell_d, sg, 0); }, PB_ERR_OUT_OF_RANGE,
+        "cell 2: |is outside the fitted range");
+  t.add("pb_phi_model_closure_cells", "law = PB_LAW_NETWORK_ERGUN on paper-A (no K)",
+        [=, &w] { return cells(w.paper, PB_LAW_NETWORK_ERGUN, 3, cell_d, cell_s, 0); }, PB_ERR_UNSUPPORTED, "has no function for K");
+  t.add("pb_phi_model_closure_cells", "n = 0 with NULL arrays (allowed)", [&w] {
+    return pb_phi_model_closure_cells(w.phi, 0, 0, nullptr, nullptr, 0, nullptr, nullptr, nullptr, nullptr);
+  }, PB_OK, "");
+
+  // The builder. Rows that must not change a survivor use a scratch model of their own.
+  auto scratch = [](const std::function<pb_status(pb_phi_model*)>& call) {
+    pb_phi_model* m = nullptr;
+    EXPECT_EQ(pb_phi_model_create(phi_reference_d, &m), PB_OK);
+    const pb_status st = call(m);
+    pb_phi_model_destroy(m);
+    return st;
+  };
+  t.add("pb_phi_model_create", "out = NULL", [] { return pb_phi_model_create(1e-3, nullptr); }, PB_ERR_NULL_POINTER,
+        "out is NULL");
+  t.reals("pb_phi_model_create", "d_mean",
+          [=](double v) { return phi_call([=](pb_phi_model** o) { return pb_phi_model_create(v, o); }); }, {0.0, -1e-3},
+          "it must be > 0");
+  t.handle<pb_phi_model>("pb_phi_model_set_text", "model", "pb_phi_model", dead_phi_model,
+                         [](pb_phi_model* m) { return pb_phi_model_set_text(m, PB_PHI_FIELD_NAME, "x"); });
+  for (int32_t f : {-1, PB_PHI_FIELD_ORIGIN + 1})
+    t.add("pb_phi_model_set_text", "field = " + std::to_string(f),
+          [=, &w] { return pb_phi_model_set_text(w.phi, f, "x"); }, PB_ERR_OUT_OF_RANGE,
+          "field = " + std::to_string(f) + " is out of range");
+  t.add("pb_phi_model_set_text", "field = PB_PHI_FIELD_ORIGIN (read-only)",
+        [&w] { return pb_phi_model_set_text(w.phi, PB_PHI_FIELD_ORIGIN, "x"); }, PB_ERR_OUT_OF_RANGE, "read-only");
+  t.add("pb_phi_model_set_text", "value = NULL", [&w] { return pb_phi_model_set_text(w.phi, PB_PHI_FIELD_NAME, nullptr); },
+        PB_ERR_NULL_POINTER, "value is NULL");
+  t.add("pb_phi_model_set_text", "value with a newline",
+        [&w] { return pb_phi_model_set_text(w.phi, PB_PHI_FIELD_NAME, "a\nb"); }, PB_ERR_INVALID_ARGUMENT,
+        "control character");
+  t.add("pb_phi_model_set_text", "value of 4097 bytes",
+        [&w] { return pb_phi_model_set_text(w.phi, PB_PHI_FIELD_NAME, std::string(4097, 'a').c_str()); },
+        PB_ERR_OUT_OF_RANGE, "4097 bytes|at most 4096");
+  for (const char* sha : {"abc", "g000000000000000000000000000000000000000000000000000000000000000"})
+    t.add("pb_phi_model_set_text", std::string("SHA-256 = \"") + sha + "\"",
+          [&w, sha] { return pb_phi_model_set_text(w.phi, PB_PHI_FIELD_SOURCE_SHA256, sha); }, PB_ERR_INVALID_ARGUMENT,
+          "is not a SHA-256");
+  t.handle<pb_phi_model>("pb_phi_model_set_setup", "model", "pb_phi_model", dead_phi_model,
+                         [](pb_phi_model* m) { return pb_phi_model_set_setup(m, PB_PHI_SETUP_POROSITY, 0.4); });
+  t.ints("pb_phi_model_set_setup", "index", [&w](int64_t i) { return pb_phi_model_set_setup(w.phi, int32_t(i), 1); },
+         {-1, PB_PHI_SETUP_COUNT, kI32Max}, "0.." + std::to_string(PB_PHI_SETUP_COUNT - 1));
+  t.add("pb_phi_model_set_setup", "index = PB_PHI_SETUP_D_MEAN (fixed at creation)",
+        [&w] { return pb_phi_model_set_setup(w.phi, PB_PHI_SETUP_D_MEAN, 1e-3); }, PB_ERR_OUT_OF_RANGE, "fixed");
+  t.add("pb_phi_model_set_setup", "value = NaN",  // clears the value: allowed
+        [=] { return scratch([](pb_phi_model* m) { return pb_phi_model_set_setup(m, PB_PHI_SETUP_POROSITY, kNaN); }); },
+        PB_OK, "");
+  for (double v : {kInf, -kInf})
+    t.add("pb_phi_model_set_setup", "value = " + fmt(v),
+          [&w, v] { return pb_phi_model_set_setup(w.phi, PB_PHI_SETUP_POROSITY, v); }, PB_ERR_INVALID_ARGUMENT,
+          "value = " + fmt(v) + " is not a finite number");
+  for (double v : {0.0, 1.0, 1.5})
+    t.add("pb_phi_model_set_setup", "porosity = " + fmt(v),
+          [&w, v] { return pb_phi_model_set_setup(w.phi, PB_PHI_SETUP_POROSITY, v); }, PB_ERR_OUT_OF_RANGE,
+          "value = " + fmt(v) + " is out of range|(0, 1)");
+  for (double v : {0.0, 2.5, 1e16})
+    t.add("pb_phi_model_set_setup", "seeds = " + fmt(v),
+          [&w, v] { return pb_phi_model_set_setup(w.phi, PB_PHI_SETUP_SEEDS, v); }, PB_ERR_OUT_OF_RANGE,
+          "value = " + fmt(v) + " is out of range|whole number");
+
+  t.handle<pb_phi_model>("pb_phi_model_add_fit", "model", "pb_phi_model", dead_phi_model,
+                         [&w](pb_phi_model* m) { return pb_phi_model_add_fit(m, PB_PHI_POROSITY, w.fit, PB_MODEL_BEST, 1e-3); });
+  t.handle<const pb_fit>("pb_phi_model_add_fit", "fit", "pb_fit", dead_fit, [&w](const pb_fit* f) {
+    return pb_phi_model_add_fit(w.phi, PB_PHI_POROSITY, f, PB_MODEL_BEST, 1e-3);
+  });
+  t.ints("pb_phi_model_add_fit", "quantity",
+         [&w](int64_t q) { return pb_phi_model_add_fit(w.phi, int32_t(q), w.fit, PB_MODEL_BEST, 1e-3); }, bad_quantities,
+         quantity_rule);
+  t.ints("pb_phi_model_add_fit", "fit_model",
+         [&w](int64_t m) { return pb_phi_model_add_fit(w.phi, PB_PHI_POROSITY, w.fit, int32_t(m), 1e-3); },
+         {-1, 7, kI32Max}, model_rule);
+  t.add("pb_phi_model_add_fit", "fit_model = 6 (not fitted)",
+        [&w] { return pb_phi_model_add_fit(w.phi, PB_PHI_POROSITY, w.fit, 6, 1e-3); }, PB_ERR_OUT_OF_RANGE,
+        "fit_model = M6 was not fitted");
+  t.reals("pb_phi_model_add_fit", "x_unit",
+          [&w](double v) { return pb_phi_model_add_fit(w.phi, PB_PHI_POROSITY, w.fit, PB_MODEL_BEST, v); }, {0.0, -1e-3},
+          "it must be > 0");
+
+  const std::vector<double> p4 = {1001, -9.6, 2}, pd_cov = {1, 0, 0, 0, 1, 0, 0, 0, 1},
+                            bad_cov = {1, 0, 0, 0, -1, 0, 0, 0, 1}, asym_cov = {1, 0.5, 0, 0, 1, 0, 0, 0, 1};
+  auto add_fn = [](pb_phi_model* m, int32_t q, int32_t model, int32_t k, const double* p, const double* c, double unit,
+                   double lo, double hi, int64_t n) {
+    return pb_phi_model_add_function(m, q, model, k, p, c, unit, lo, hi, n);
+  };
+  t.handle<pb_phi_model>("pb_phi_model_add_function", "model", "pb_phi_model", dead_phi_model, [=](pb_phi_model* m) {
+    return add_fn(m, PB_PHI_S0_CARMAN, 4, 3, p4.data(), nullptr, 1e-3, 0, 1.15, 0);
+  });
+  t.ints("pb_phi_model_add_function", "quantity",
+         [=, &w](int64_t q) { return add_fn(w.phi, int32_t(q), 4, 3, p4.data(), nullptr, 1e-3, 0, 1.15, 0); },
+         bad_quantities, quantity_rule);
+  t.ints("pb_phi_model_add_function", "fit_model",
+         [=, &w](int64_t m) { return add_fn(w.phi, PB_PHI_S0_CARMAN, int32_t(m), 3, p4.data(), nullptr, 1e-3, 0, 1.15, 0); },
+         {0, -1, 7}, model_rule);
+  t.ints("pb_phi_model_add_function", "n_params",
+         [=, &w](int64_t k) { return add_fn(w.phi, PB_PHI_S0_CARMAN, 4, int32_t(k), p4.data(), nullptr, 1e-3, 0, 1.15, 0); },
+         {2, 4, -1, kI32Max}, "M4 has 3 parameters");
+  t.add("pb_phi_model_add_function", "params = NULL",
+        [=, &w] { return add_fn(w.phi, PB_PHI_S0_CARMAN, 4, 3, nullptr, nullptr, 1e-3, 0, 1.15, 0); }, PB_ERR_NULL_POINTER,
+        "params is NULL");
+  for (double v : {kNaN, kInf})
+    t.add("pb_phi_model_add_function", "params[1] = " + fmt(v), [=, &w] {
+      auto p = p4;
+      p[1] = v;
+      return add_fn(w.phi, PB_PHI_S0_CARMAN, 4, 3, p.data(), nullptr, 1e-3, 0, 1.15, 0);
+    }, PB_ERR_INVALID_ARGUMENT, "params[1] = " + fmt(v) + " is not a finite number");
+  t.add("pb_phi_model_add_function", "M4 with p3 = 0", [=, &w] {
+    const double p[3] = {1, 2, 0};
+    return add_fn(w.phi, PB_PHI_S0_CARMAN, 4, 3, p, nullptr, 1e-3, 0, 1.15, 0);
+  }, PB_ERR_INVALID_ARGUMENT, "p3 = 0");
+  t.add("pb_phi_model_add_function", "covariance not positive definite",
+        [=, &w] { return add_fn(w.phi, PB_PHI_S0_CARMAN, 4, 3, p4.data(), bad_cov.data(), 1e-3, 0, 1.15, 0); },
+        PB_ERR_INVALID_ARGUMENT, "not positive definite");
+  t.add("pb_phi_model_add_function", "covariance not symmetric",
+        [=, &w] { return add_fn(w.phi, PB_PHI_S0_CARMAN, 4, 3, p4.data(), asym_cov.data(), 1e-3, 0, 1.15, 0); },
+        PB_ERR_INVALID_ARGUMENT, "not symmetric");
+  t.add("pb_phi_model_add_function", "covariance[4] = NaN", [=, &w] {
+    auto c = pd_cov;
+    c[4] = kNaN;
+    return add_fn(w.phi, PB_PHI_S0_CARMAN, 4, 3, p4.data(), c.data(), 1e-3, 0, 1.15, 0);
+  }, PB_ERR_INVALID_ARGUMENT, "covariance[1][1] = NaN");
+  t.reals("pb_phi_model_add_function", "x_unit",
+          [=, &w](double v) { return add_fn(w.phi, PB_PHI_S0_CARMAN, 4, 3, p4.data(), nullptr, v, 0, 1.15, 0); },
+          {0.0, -1e-3}, "it must be > 0");
+  t.reals("pb_phi_model_add_function", "x_min",
+          [=, &w](double v) { return add_fn(w.phi, PB_PHI_S0_CARMAN, 4, 3, p4.data(), nullptr, 1e-3, v, 1.15, 0); },
+          {2.0}, "it must be <= x_max");
+  t.reals("pb_phi_model_add_function", "x_max",
+          [=, &w](double v) { return add_fn(w.phi, PB_PHI_S0_CARMAN, 4, 3, p4.data(), nullptr, 1e-3, 0.5, v, 0); },
+          {}, "");
+  t.add("pb_phi_model_add_function", "M6 with x_min = 0", [=, &w] {
+    const double p[2] = {1, 2};
+    return add_fn(w.phi, PB_PHI_S0_CARMAN, 6, 2, p, nullptr, 1e-3, 0, 1.15, 0);
+  }, PB_ERR_OUT_OF_RANGE, "x_min = 0 is out of range|x > 0");
+  t.ints("pb_phi_model_add_function", "n_points",
+         [=, &w](int64_t n) { return add_fn(w.phi, PB_PHI_S0_CARMAN, 4, 3, p4.data(), nullptr, 1e-3, 0, 1.15, n); },
+         {-1, kI64Min}, "it must be >= 0");
+
+  t.handle<const pb_phi_model>("pb_phi_model_write", "model", "pb_phi_model", dead_phi_model,
+                               [&w](const pb_phi_model* m) { return pb_phi_model_write(m, w.out_model.c_str()); });
+  writer_rows("pb_phi_model_write", [&w](const char* p) { return pb_phi_model_write(w.phi, p); });
+  t.add("pb_phi_model_write", "a model without functions", [&w, scratch] {
+    return scratch([&w](pb_phi_model* m) { return pb_phi_model_write(m, w.out_model.c_str()); });
+  }, PB_ERR_OUT_OF_RANGE, "holds no function");
+
+  t.bad_index("pb_phi_quantity_key", [](int32_t i) { return pb_phi_quantity_key(i) == nullptr; }, {-1, PB_PHI_COUNT, kI32Max});
+  t.bad_index("pb_phi_quantity_unit", [](int32_t i) { return pb_phi_quantity_unit(i) == nullptr; }, {-1, PB_PHI_COUNT});
+  t.ints("pb_phi_quantity_length_power", "index", [](int64_t i) {
+    int32_t p = -99;
+    const pb_status st = pb_phi_quantity_length_power(int32_t(i), &p);
+    if (st != PB_OK) EXPECT_EQ(p, -99);
+    return st;
+  }, bad_quantities, quantity_rule);
+  t.add("pb_phi_quantity_length_power", "power = NULL", [] { return pb_phi_quantity_length_power(0, nullptr); },
+        PB_ERR_NULL_POINTER, "power is NULL");
+  t.bad_index("pb_phi_setup_key", [](int32_t i) { return pb_phi_setup_key(i) == nullptr; }, {-1, PB_PHI_SETUP_COUNT, kI32Max});
+  t.bad_index("pb_phi_setup_unit", [](int32_t i) { return pb_phi_setup_unit(i) == nullptr; }, {-1, PB_PHI_SETUP_COUNT});
+
   // ---- Requests above the memory limit (porebed.h "Resources") -------------------------------
   // Every row sets the limit to 1 MiB, makes its request, and restores the default (0) however
   // it ends; the survivor check confirms the default is back. Inputs are made before the limit is
@@ -2014,6 +2431,7 @@ const std::set<std::string> kNoInvalidInput = {
     "pb_tortuosity_correlation_count", "pb_bed_property_count", "pb_rem_option_count",
     "pb_rem_report_count",      "pb_ptm_option_count",    "pb_ptm_variant_count",
     "pb_ptm_summary_value_count", "pb_pore_option_count", "pb_pore_summary_value_count",
+    "pb_phi_model_builtin_count", "pb_phi_quantity_count", "pb_phi_setup_value_count",
 };
 
 // Handle arguments for which NULL is valid (the defaults), so they have no "= NULL" row.
@@ -2072,7 +2490,8 @@ TEST(BadInputMatrix, EveryExportedFunctionHasItsRows) {
   // and a destroyed-handle row; every out-pointer `out` a NULL row; every double a NaN row.
   const std::map<std::string, std::string> signatures = header_signatures();
   for (const std::string& f : exported) EXPECT_EQ(signatures.count(f), 1u) << f << " not found in porebed.h";
-  const std::regex handle_type(R"(\bpb_(psd|fit|bed|rem_options|ptm_options|ptm_result|pore_options|pore_result)\s*\*\s*$)");
+  const std::regex handle_type(
+      R"(\bpb_(psd|fit|bed|rem_options|ptm_options|ptm_result|pore_options|pore_result|phi_model)\s*\*\s*$)");
   int handle_arguments = 0, double_arguments = 0;
   for (const auto& [f, params] : signatures) {
     const bool destroy = f.size() > 8 && f.compare(f.size() - 8, 8, "_destroy") == 0;

@@ -141,7 +141,7 @@ TEST(PhiModelApi, BuiltinsDescribeThemselvesAndPaperBHasNoPorosity) {
   EXPECT_NE(std::string(pb_last_error()).find("no function for K"), std::string::npos) << pb_last_error();
   pb_phi_model* none = reinterpret_cast<pb_phi_model*>(1);
   EXPECT_EQ(pb_phi_model_builtin("paper-C", &none), PB_ERR_OUT_OF_RANGE);
-  EXPECT_EQ(none, nullptr);
+  EXPECT_EQ(none, reinterpret_cast<pb_phi_model*>(1));  // out-pointers are written only on success
   EXPECT_NE(std::string(pb_last_error()).find("paper-A"), std::string::npos);
 }
 
@@ -486,7 +486,7 @@ pb_status load_text(const std::string& text, pb_phi_model** out) {
 void expect_refused(const nlohmann::json& j, pb_status status, const std::string& needle) {
   pb_phi_model* m = reinterpret_cast<pb_phi_model*>(1);
   EXPECT_EQ(load_text(j.dump(), &m), status) << j.dump();
-  EXPECT_EQ(m, nullptr);
+  EXPECT_EQ(m, reinterpret_cast<pb_phi_model*>(1));
   EXPECT_NE(std::string(pb_last_error()).find(needle), std::string::npos) << pb_last_error() << "\n" << j.dump();
 }
 
