@@ -191,6 +191,9 @@ Function function_from_printed(int model, const std::vector<double>& params, con
   f.n_points = n_points;
   for (double v : f.t)
     if (!std::isfinite(v)) throw Error(ErrorKind::NumericalFailure, "the parameters overflow a double (p2 p3)");
+  for (double v : f.covariance)
+    if (!std::isfinite(v))
+      throw Error(ErrorKind::NumericalFailure, "the covariance overflows a double in the internal form");
   return f;
 }
 

@@ -42,3 +42,7 @@ pb_fuzz_target(study_config
   "${PROJECT_SOURCE_DIR}/cli/units.cpp")
 target_include_directories(fuzz_study_config PRIVATE "${PROJECT_SOURCE_DIR}/cli")
 target_link_libraries(fuzz_study_config PRIVATE nlohmann_json::nlohmann_json porebed)
+
+# The Phi model file reader, through libporebed.
+pb_fuzz_target(phi_model)
+target_link_libraries(fuzz_phi_model PRIVATE porebed)
