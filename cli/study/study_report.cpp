@@ -1855,7 +1855,8 @@ std::string build_html(const Context& c) {
   h += "<section id=\"sec-aic\"><h2>9. Model selection: every model of Table 2 for every quantity</h2>" +
        aic_tables(c) + "</section>\n";
   h += "<footer><p class=\"note\">Files of this study (next to this report): study.json, results.csv, fits.json, "
-       "sensitivity.csv, closures.csv, beds/&lt;id&gt;/{bed.csv, tau.csv, tau.svg, record.json}. Paper values as "
+       "sensitivity.csv, closures.csv, model.json (the fitted functions for solvers at run time, docs/runtime.md), "
+       "beds/&lt;id&gt;/{bed.csv, tau.csv, tau.svg, record.json}. Paper values as "
        "printed "
        "(tests/data/paper-published.json); known slips: \u03c4 = 1.208 at \u03c3 = 0 in the text while Eq. 20 gives "
        "1.214, "
