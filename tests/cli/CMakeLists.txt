@@ -12,3 +12,5 @@ add_test(NAME cli_permeability
 # sanitizer stage, see scripts/test).
 add_test(NAME pore_rem_beds
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_pore_rem_beds.py $<TARGET_FILE:porebed_cli>)
+add_test(NAME cli_model
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_model.py $<TARGET_FILE:porebed_cli>)
