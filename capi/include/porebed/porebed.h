@@ -1362,16 +1362,19 @@ PB_API const char* pb_pore_summary_unit(int32_t index);
  * (scaled by s they keep porosity and tortuosity, S0 scales by 1/s, K by s^2), so a model made at
  * one d_mean serves any other, as a study at that d_mean would up to seed noise.
  *
- * A model is immutable once loaded (pb_phi_model_load(), pb_phi_model_builtin()) and may then be
- * shared read-only by any number of threads; the evaluation calls are thread-safe and
- * single-threaded inside. The builder calls (pb_phi_model_create(), pb_phi_model_set_text(),
- * pb_phi_model_set_setup(), pb_phi_model_add_fit(), pb_phi_model_add_function()) change a model
- * and must not run while another thread uses it.
+ * Only the builder calls (pb_phi_model_set_text(), pb_phi_model_set_setup(),
+ * pb_phi_model_add_fit(), pb_phi_model_add_function()) change a model - also a loaded or built-in
+ * one, e.g. to add a quantity - and they must not run while another thread uses it. Otherwise a
+ * model may be shared read-only by any number of threads: the evaluation calls are thread-safe and
+ * single-threaded inside.
  *
  * Range policy: a value needs every function it is computed from; when x lies outside the range
  * of one of them the call fails with ::PB_ERR_OUT_OF_RANGE naming that range (in x and in sigma at
  * the given d_mean), unless the caller passes ::PB_PHI_EXTRAPOLATE in @p flags: then it is
- * computed and flagged ::PB_PHI_VALUE_EXTRAPOLATED.
+ * computed and flagged ::PB_PHI_VALUE_EXTRAPOLATED. sigma = 0 (a monodisperse bed) lies below the
+ * smallest sigma of the paper and of the study presets (0.1 um): it is extrapolation too, and M5/M6
+ * functions cannot be evaluated there at all. Ranges are in x = sigma/d_mean everywhere except in
+ * pb_phi_model_add_function(), whose x_min, x_max are in the units of its params' x (sigma/x_unit).
  */
 typedef struct pb_phi_model_s pb_phi_model;
 
