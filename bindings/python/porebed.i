@@ -8,11 +8,11 @@
  *   status != PB_OK.
  * - Out-pointers (int32_t*, int64_t*, double*) become outputs in the tuple, in C order.
  * - Handles (pb_psd*, pb_fit*, pb_bed*, pb_rem_options*, pb_ptm_options*, pb_ptm_result*,
- *   pb_pore_options*, pb_pore_result*) are opaque SWIG pointer objects; None is passed to C as
- *   NULL. Nothing here frees a handle for you: call pb_psd_destroy() / pb_fit_destroy() /
- *   pb_bed_destroy() / pb_rem_options_destroy() / pb_ptm_options_destroy() /
- *   pb_ptm_result_destroy() / pb_pore_options_destroy() / pb_pore_result_destroy() exactly once
- *   (the porebed package does).
+ *   pb_pore_options*, pb_pore_result*, pb_phi_model*) are opaque SWIG pointer objects; None is
+ *   passed to C as NULL. Nothing here frees a handle for you: call pb_psd_destroy() /
+ *   pb_fit_destroy() / pb_bed_destroy() / pb_rem_options_destroy() / pb_ptm_options_destroy() /
+ *   pb_ptm_result_destroy() / pb_pore_options_destroy() / pb_pore_result_destroy() /
+ *   pb_phi_model_destroy() exactly once (the porebed package does).
  * - File paths are str, bytes or os.PathLike (encoded with the file system encoding, as open()
  *   does); None is passed to C as NULL.
  * - Input arrays are anything numpy can turn into a 1-D float64 array; their length is passed
@@ -93,6 +93,13 @@
  * pb_pore_result_get_throats is an array, but that function is reached through glue below) */
 %apply int32_t* PB_OUTPUT { int32_t* axis, int32_t* tau_nx, int32_t* tau_ny };
 %apply int64_t* PB_OUTPUT { int64_t* pores, int64_t* throats };
+/* Phi models: pb_phi_model_info, pb_phi_model_quantity (its int64_t* n_points is the one of
+ * pb_ptm_result_get_polyline below, which C writes only on success here), pb_phi_model_closure
+ * (one cell: value_flags is a scalar; pb_phi_model_eval's array of them is reached through glue
+ * below), pb_phi_quantity_length_power */
+%apply int32_t* PB_OUTPUT { int32_t* format_version, int32_t* n_quantities, int32_t* present,
+                            int32_t* fit_model, int32_t* value_flags, int32_t* power };
+%apply double* PB_OUTPUT { double* x_min, double* x_max };
 
 /* pb_ptm_result_get_polyline's int64_t* n_points is written also on PB_ERR_BUFFER_TOO_SMALL
  * (query-then-fill), like length above. */
@@ -151,6 +158,7 @@
 %pb_handle_out(pb_ptm_result)
 %pb_handle_out(pb_pore_options)
 %pb_handle_out(pb_pore_result)
+%pb_handle_out(pb_phi_model)
 
 /* Output buffers (capacity, double* values): a writable, C-contiguous 1-D float64 numpy
  * array; its length is the capacity. Like numpy.i's (DIM1, INPLACE_ARRAY1), plus a check that
@@ -184,6 +192,7 @@
 %pb_output_buffer(int32_t, INT32_MAX, capacity, report)
 %pb_output_buffer(int64_t, INT64_MAX, capacity, tau_map)
 %pb_output_buffer(int32_t, INT32_MAX, capacity, summary)
+%pb_output_buffer(int32_t, INT32_MAX, capacity, covariance)
 
 /* Optional output buffers (capacity, double* values) of pb_tortuosity_grid and
  * pb_permeability: None gives
@@ -214,6 +223,8 @@
 %enddef
 %pb_optional_output_buffer(int64_t, INT64_MAX, map_capacity, tau_map)
 %pb_optional_output_buffer(int32_t, INT32_MAX, summary_capacity, summary)
+/* and the covariance of pb_phi_model_params (C: either of its two arrays may be NULL) */
+%pb_optional_output_buffer(int32_t, INT32_MAX, covariance_capacity, covariance)
 
 /* pb_ptm_result_get_polyline's (capacity, points): None (a size query: NULL, capacity 0) or a
  * writable C-contiguous 1-D float64 array of 3 values (x, y, z) per point; the capacity C gets
@@ -252,7 +263,9 @@
   (const double* y, int64_t n_y),
   (const double* params, int64_t n_params),
   (const double* centers, int64_t n_centers),
-  (const double* radii, int64_t n_radii)
+  (const double* radii, int64_t n_radii),
+  (const double* d_mean, int64_t n_d_mean),
+  (const double* sigma, int64_t n_sigma)
 };
 /* pb_bed_diameter_histogram takes its edges as (n_edges, edges) directly. */
 %apply (int64_t DIM1, double* IN_ARRAY1) { (int64_t n_edges, const double* edges) };
@@ -272,6 +285,25 @@
 }
 %typemap(freearg) (const double* weights, int64_t n_weights) {
   if (wbuf_is_new$argnum && wbuf$argnum) { Py_DECREF(wbuf$argnum); }
+}
+
+/* Optional input matrix (pb_phi_model_add_function's covariance): None gives (NULL, -1);
+ * anything else is converted to a C-contiguous float64 array of any shape (a k x k array is
+ * read row-major), whose number of values is passed. */
+%typemap(in, fragment="NumPy_Fragments") (const double* covariance, int64_t n_covariance)
+    (PyArrayObject* cbuf = NULL, int cbuf_is_new = 0) {
+  if ($input == Py_None) {
+    $1 = NULL;
+    $2 = -1;
+  } else {
+    cbuf = obj_to_array_contiguous_allow_conversion($input, NPY_DOUBLE, &cbuf_is_new);
+    if (!cbuf) SWIG_fail;
+    $1 = ($1_ltype)PyArray_DATA(cbuf);
+    $2 = (int64_t)PyArray_SIZE(cbuf);
+  }
+}
+%typemap(freearg) (const double* covariance, int64_t n_covariance) {
+  if (cbuf_is_new$argnum && cbuf$argnum) { Py_DECREF(cbuf$argnum); }
 }
 
 /* The glue functions hold the GIL themselves (they may raise, or touch Python objects) and
@@ -305,6 +337,11 @@
 %pb_glue(pb_py_pore_result_get_pores)
 %pb_glue(pb_py_pore_result_get_throats)
 %pb_glue(pb_py_pore_result_write_vtk)
+%pb_glue(pb_py_phi_model_load)
+%pb_glue(pb_py_phi_model_write)
+%pb_glue(pb_py_phi_model_eval)
+%pb_glue(pb_py_phi_model_closure_cells)
+%pb_glue(pb_py_phi_model_add_function)
 
 /* ---------------------------------------------------------------------------------------- */
 /* Which functions are wrapped: exactly those listed here (each has its typemaps above or    */
@@ -348,6 +385,7 @@
 %rename("%s") pb_fit_params;
 %rename("%s") pb_fit_stderrs;
 %rename("%s") pb_fit_statistics;
+%rename("%s") pb_fit_covariance;
 %rename("%s") pb_fit_residuals;
 %rename("%s") pb_fit_statistic_count;
 %rename("%s") pb_fit_statistic_key;
@@ -422,6 +460,28 @@
 %rename("%s") pb_pore_summary_value_count;
 %rename("%s") pb_pore_summary_key;
 %rename("%s") pb_pore_summary_unit;
+/* Phi(sigma) at run time: Phi models */
+%rename("%s") pb_phi_model_builtin;
+%rename("%s") pb_phi_model_builtin_count;
+%rename("%s") pb_phi_model_builtin_name;
+%rename("%s") pb_phi_model_destroy;
+%rename("%s") pb_phi_model_info;
+%rename("%s") pb_phi_model_text;
+%rename("%s") pb_phi_model_get_setup;
+%rename("%s") pb_phi_model_quantity;
+%rename("%s") pb_phi_model_params;
+%rename("%s") pb_phi_model_closure;
+%rename("%s") pb_phi_model_create;
+%rename("%s") pb_phi_model_set_text;
+%rename("%s") pb_phi_model_set_setup;
+%rename("%s") pb_phi_model_add_fit;
+%rename("%s") pb_phi_quantity_count;
+%rename("%s") pb_phi_quantity_key;
+%rename("%s") pb_phi_quantity_unit;
+%rename("%s") pb_phi_quantity_length_power;
+%rename("%s") pb_phi_setup_value_count;
+%rename("%s") pb_phi_setup_key;
+%rename("%s") pb_phi_setup_unit;
 /* Replaced by glue of the same Python name (below): */
 %rename(pb_psd_create_bins) pb_py_psd_create_bins;
 %rename(pb_psd_create_cumulative) pb_py_psd_create_cumulative;
@@ -445,6 +505,11 @@
 %rename(pb_pore_result_get_pores) pb_py_pore_result_get_pores;
 %rename(pb_pore_result_get_throats) pb_py_pore_result_get_throats;
 %rename(pb_pore_result_write_vtk) pb_py_pore_result_write_vtk;
+%rename(pb_phi_model_load) pb_py_phi_model_load;
+%rename(pb_phi_model_write) pb_py_phi_model_write;
+%rename(pb_phi_model_eval) pb_py_phi_model_eval;
+%rename(pb_phi_model_closure_cells) pb_py_phi_model_closure_cells;
+%rename(pb_phi_model_add_function) pb_py_phi_model_add_function;
 
 /* ---------------------------------------------------------------------------------------- */
 /* Glue for the C functions whose signatures do not map onto Python directly: arrays that    */
@@ -1172,6 +1237,181 @@ pb_status pb_py_pore_result_write_vtk(const pb_pore_result* result, PyObject* pa
 }
 %}
 
+%feature("docstring") pb_py_phi_model_load
+"pb_phi_model_load(path) -> (status, model)
+
+Read a Phi model file (JSON, \"format\": \"porebed-phi-model\"), e.g. the model.json that
+`porebed study` writes. path is a str, bytes or os.PathLike (None is NULL). PB_ERR_PARSE names
+the file and the key, PB_ERR_UNSUPPORTED for a format_version newer than this library reads,
+PB_ERR_IO for a file that cannot be opened. model is None unless status == PB_OK; destroy it
+with pb_phi_model_destroy().";
+
+%feature("docstring") pb_py_phi_model_write
+"pb_phi_model_write(model, path) -> status: write the model as JSON in the current
+format_version, atomically (it reads back bit for bit). path is a str, bytes or os.PathLike.
+PB_ERR_OUT_OF_RANGE for a model without functions.";
+
+%feature("docstring") pb_py_phi_model_eval
+"pb_phi_model_eval(model, d_mean, sigma, flags, capacity, values, sd, value_flags) -> status
+
+Every quantity of the model at the distribution (d_mean [m] > 0, sigma [m] >= 0), in
+PB_PHI_* order: values[q] [SI, pb_phi_quantity_unit(q)], NaN for a quantity the model does not
+hold; sd[q] its 1-sd uncertainty by the delta method (NaN without covariance); value_flags[q]
+PB_PHI_VALUE_* bits. flags is 0 or PB_PHI_EXTRAPOLATE; capacity (>= PB_PHI_COUNT) is the length
+C may write in each array given. Each array is None (NULL; C needs values) or a writable,
+C-contiguous 1-D numpy array of exactly this dtype and at least capacity values: values and sd
+float64, value_flags int32. Raises TypeError for a wrong dtype and ValueError for an array that
+is too short, not 1-D, not contiguous or read-only.";
+
+%feature("docstring") pb_py_phi_model_closure_cells
+"pb_phi_model_closure_cells(model, law, d_mean, sigma, flags, d, f, porosity, cell_flags) -> status
+
+The closure of n cells at once: for cell i, OpenFOAM's DarcyForchheimer d[i] = A [1/m^2],
+f[i] = 2B [1/m] and porosity[i] of the distribution (d_mean[i], sigma[i]) [m], as
+pb_phi_model_closure() gives them; law a PB_LAW_* value, flags 0 or PB_PHI_EXTRAPOLATE.
+d_mean and sigma are 1-D arrays (anything numpy converts to float64) of the same length n
+(ValueError otherwise). Each output is None (not wanted; at least one must be given) or a
+writable, C-contiguous 1-D numpy array of exactly n values of exactly this dtype: d, f and
+porosity float64, cell_flags int32 (PB_PHI_VALUE_EXTRAPOLATED, PB_PHI_VALUE_INVALID). Raises
+TypeError for a wrong dtype and ValueError for a wrong length, not 1-D, not contiguous or
+read-only. With PB_PHI_EXTRAPOLATE a cell whose extrapolated values leave the law's domain gets
+NaN and PB_PHI_VALUE_INVALID, and the status is PB_ERR_OUT_OF_RANGE with the other cells written
+(the one failed call that writes its outputs).";
+
+%feature("docstring") pb_py_phi_model_add_function
+"pb_phi_model_add_function(model, quantity, fit_model, params, covariance, x_unit, x_min, x_max,
+n_points) -> status
+
+Add (or replace) the function of a PB_PHI_* quantity from printed parameters (builder), e.g. a
+published one: y = f(x; params) of Table 2 model fit_model (1..6) with x = sigma / x_unit (sigma
+in mm for x_unit = 1e-3) and y the quantity in SI units at the model's d_mean. params is a 1-D
+array (its length is n_params); covariance None (unknown) or an array of n_params^2 values (a
+k x k array, read row-major; ValueError for another number of values), symmetric positive
+definite; x_min <= x_max the range of x it holds on; n_points the number of points it was
+fitted to, 0 when not known.";
+
+%{
+/* An optional output array of the Phi model glue (function named in messages): None gives
+ * NULL; anything else must be a writable, C-contiguous, native 1-D numpy array of exactly the
+ * element type typenum holding at least min_length values (exactly min_length when exact;
+ * `what` then names the array whose length it must match). 1 on success, else 0 with a
+ * TypeError / ValueError naming the array. */
+static int pb_py_phi_array(const char* function, PyObject* obj, const char* name, int typenum,
+                           const char* type_name, int64_t min_length, int exact,
+                           const char* what, void** data) {
+  int64_t length;
+  if (!pb_py_records_array(function, "value", obj, name, typenum, type_name, 1, 0, data))
+    return 0;
+  if (obj == Py_None) return 1;
+  length = (int64_t)PyArray_DIM((PyArrayObject*)obj, 0);
+  if (exact && length != min_length) {
+    PyErr_Format(PyExc_ValueError,
+                 "%s: %s has %lld values but %s has %lld; the arrays must have the same length",
+                 function, name, (long long)length, what, (long long)min_length);
+    *data = NULL;
+    return 0;
+  }
+  if (!exact && length < min_length) {
+    PyErr_Format(PyExc_ValueError, "%s: %s has %lld values but %s = %lld; it needs at least that many",
+                 function, name, (long long)length, what, (long long)min_length);
+    *data = NULL;
+    return 0;
+  }
+  return 1;
+}
+%}
+
+%inline %{
+pb_status pb_py_phi_model_load(PyObject* path, pb_phi_model** out) {
+  pb_status status;
+  PyObject* bytes;
+  if (!pb_py_path(path, &bytes)) return PB_ERR_INVALID_ARGUMENT;
+  Py_BEGIN_ALLOW_THREADS
+  status = pb_phi_model_load(bytes != NULL ? PyBytes_AS_STRING(bytes) : NULL, out);
+  Py_END_ALLOW_THREADS
+  Py_XDECREF(bytes);
+  return status;
+}
+
+pb_status pb_py_phi_model_write(const pb_phi_model* model, PyObject* path) {
+  pb_status status;
+  PyObject* bytes;
+  if (!pb_py_path(path, &bytes)) return PB_ERR_INVALID_ARGUMENT;
+  Py_BEGIN_ALLOW_THREADS
+  status = pb_phi_model_write(model, bytes != NULL ? PyBytes_AS_STRING(bytes) : NULL);
+  Py_END_ALLOW_THREADS
+  Py_XDECREF(bytes);
+  return status;
+}
+
+pb_status pb_py_phi_model_eval(const pb_phi_model* model, double d_mean, double sigma,
+                               int32_t flags, int32_t capacity, PyObject* values, PyObject* sd,
+                               PyObject* value_flags) {
+  static const char* fn = "pb_phi_model_eval";
+  pb_status status;
+  void *values_data, *sd_data, *flags_data;
+  if (!pb_py_phi_array(fn, values, "values", NPY_DOUBLE, "float64", capacity, 0, "capacity",
+                       &values_data) ||
+      !pb_py_phi_array(fn, sd, "sd", NPY_DOUBLE, "float64", capacity, 0, "capacity", &sd_data) ||
+      !pb_py_phi_array(fn, value_flags, "value_flags", NPY_INT32, "int32", capacity, 0,
+                       "capacity", &flags_data))
+    return PB_ERR_INVALID_ARGUMENT;
+  Py_BEGIN_ALLOW_THREADS
+  status = pb_phi_model_eval(model, d_mean, sigma, flags, capacity, (double*)values_data,
+                             (double*)sd_data, (int32_t*)flags_data);
+  Py_END_ALLOW_THREADS
+  return status;
+}
+
+pb_status pb_py_phi_model_closure_cells(const pb_phi_model* model, int32_t law,
+                                        const double* d_mean, int64_t n_d_mean,
+                                        const double* sigma, int64_t n_sigma, int32_t flags,
+                                        PyObject* d, PyObject* f, PyObject* porosity,
+                                        PyObject* cell_flags) {
+  static const char* fn = "pb_phi_model_closure_cells";
+  pb_status status;
+  void *d_data, *f_data, *porosity_data, *flags_data;
+  if (!pb_py_check_lengths(fn, "sigma", n_sigma, "d_mean", n_d_mean) ||
+      !pb_py_phi_array(fn, d, "d", NPY_DOUBLE, "float64", n_d_mean, 1, "d_mean", &d_data) ||
+      !pb_py_phi_array(fn, f, "f", NPY_DOUBLE, "float64", n_d_mean, 1, "d_mean", &f_data) ||
+      !pb_py_phi_array(fn, porosity, "porosity", NPY_DOUBLE, "float64", n_d_mean, 1, "d_mean",
+                       &porosity_data) ||
+      !pb_py_phi_array(fn, cell_flags, "cell_flags", NPY_INT32, "int32", n_d_mean, 1, "d_mean",
+                       &flags_data))
+    return PB_ERR_INVALID_ARGUMENT;
+  Py_BEGIN_ALLOW_THREADS
+  status = pb_phi_model_closure_cells(model, law, n_d_mean, d_mean, sigma, flags, (double*)d_data,
+                                      (double*)f_data, (double*)porosity_data,
+                                      (int32_t*)flags_data);
+  Py_END_ALLOW_THREADS
+  return status;
+}
+
+pb_status pb_py_phi_model_add_function(pb_phi_model* model, int32_t quantity, int32_t fit_model,
+                                       const double* params, int64_t n_params,
+                                       const double* covariance, int64_t n_covariance,
+                                       double x_unit, double x_min, double x_max,
+                                       int64_t n_points) {
+  pb_status status;
+  /* an absurd length reaches C as INT32_MAX, which C reports as out of range */
+  const int32_t k = n_params > INT32_MAX ? INT32_MAX : (int32_t)n_params;
+  if (covariance != NULL &&
+      (n_params == 0 ? n_covariance != 0
+                     : (n_covariance % n_params != 0 || n_covariance / n_params != n_params))) {
+    PyErr_Format(PyExc_ValueError,
+                 "pb_phi_model_add_function: covariance has %lld values but params has %lld; it "
+                 "must hold k x k values (row-major) for the k parameters",
+                 (long long)n_covariance, (long long)n_params);
+    return PB_ERR_INVALID_ARGUMENT;
+  }
+  Py_BEGIN_ALLOW_THREADS
+  status = pb_phi_model_add_function(model, quantity, fit_model, k, params, covariance, x_unit,
+                                     x_min, x_max, n_points);
+  Py_END_ALLOW_THREADS
+  return status;
+}
+%}
+
 /* ---------------------------------------------------------------------------------------- */
 /* Docstrings of the wrapped C functions (Python signatures; units SI).                      */
 /* ---------------------------------------------------------------------------------------- */
@@ -1435,6 +1675,79 @@ path exists.";
 "pb_pore_summary_key(index) -> str or None, e.g. 'K'.";
 %feature("docstring") pb_pore_summary_unit
 "pb_pore_summary_unit(index) -> str or None, e.g. 'm2' ('1' = dimensionless).";
+
+%feature("docstring") pb_fit_covariance
+"pb_fit_covariance(fit, model, out) -> status: the covariance of p1..pk, row-major k x k, into
+the float64 array out (len(out) >= k*k); its diagonal is the square of pb_fit_stderrs().";
+
+%feature("docstring") pb_phi_model_builtin
+"pb_phi_model_builtin(name) -> (status, model): a built-in model of the paper's published
+functions, 'paper-A' or 'paper-B' (pb_phi_model_builtin_name()); model is None unless
+status == PB_OK.";
+%feature("docstring") pb_phi_model_builtin_count
+"pb_phi_model_builtin_count() -> int: number of built-in Phi models.";
+%feature("docstring") pb_phi_model_builtin_name
+"pb_phi_model_builtin_name(index) -> str or None, e.g. 'paper-A'.";
+%feature("docstring") pb_phi_model_destroy
+"pb_phi_model_destroy(model) -> None: free a Phi model (None is ignored); never use model
+afterwards.";
+%feature("docstring") pb_phi_model_info
+"pb_phi_model_info(model) -> (status, format_version, n_quantities, x_min, x_max): the file
+format version, the number of quantities it holds and the range of sigma/d_mean common to all
+its functions (NaN for a model without functions).";
+%feature("docstring") pb_phi_model_text
+"pb_phi_model_text(model, field) -> str ('' when the model does not say), or None for a bad
+argument (see pb_last_error()); field a PB_PHI_FIELD_* value.";
+%feature("docstring") pb_phi_model_get_setup
+"pb_phi_model_get_setup(model, out) -> status: the PB_PHI_SETUP_* values into the float64 array
+out (len(out) >= PB_PHI_SETUP_COUNT), NaN where unknown.";
+%feature("docstring") pb_phi_model_quantity
+"pb_phi_model_quantity(model, quantity) -> (status, present, fit_model, n_params, x_min, x_max,
+n_points): whether the model holds a function for the PB_PHI_* quantity (1/0), its Table 2
+model (1..6), k, the range of sigma/d_mean it was fitted on and its number of points (0 when not
+known); 0 or NaN for a quantity the model does not hold.";
+%feature("docstring") pb_phi_model_params
+"pb_phi_model_params(model, quantity, params, covariance) -> status: the printed parameters
+p1..pk of the quantity's function in the model's variables (x = sigma/d_mean, y = Q/d_mean^p)
+into the float64 array params (len >= k), and their covariance, row-major k x k, into covariance
+(None: not wanted; else len >= k*k; NaN when the model has none). PB_ERR_OUT_OF_RANGE for a
+quantity the model does not hold.";
+%feature("docstring") pb_phi_model_closure
+"pb_phi_model_closure(model, law, d_mean, sigma, flags, mu, rho, velocity, out) -> (status,
+value_flags): the PB_CLOSURE_* values of a PB_LAW_* law for the distribution (d_mean, sigma)
+[m] from the model's functions, into the float64 array out (len(out) >= PB_CLOSURE_COUNT);
+mu [Pa s], rho [kg/m^3], velocity [m/s]; flags 0 or PB_PHI_EXTRAPOLATE; value_flags
+PB_PHI_VALUE_EXTRAPOLATED or 0. PB_ERR_UNSUPPORTED when the model lacks a function the law
+needs.";
+%feature("docstring") pb_phi_model_create
+"pb_phi_model_create(d_mean) -> (status, model): a new, empty model (builder) at the reference
+mean diameter d_mean [m] > 0; model is None unless status == PB_OK.";
+%feature("docstring") pb_phi_model_set_text
+"pb_phi_model_set_text(model, field, value) -> status: set a PB_PHI_FIELD_* text field other
+than PB_PHI_FIELD_ORIGIN (builder); value a str of at most 4096 bytes without control
+characters ('' clears it; None is NULL).";
+%feature("docstring") pb_phi_model_set_setup
+"pb_phi_model_set_setup(model, index, value) -> status: set a PB_PHI_SETUP_* value other than
+PB_PHI_SETUP_D_MEAN (builder); NaN clears it.";
+%feature("docstring") pb_phi_model_add_fit
+"pb_phi_model_add_fit(model, quantity, fit, fit_model, x_unit) -> status: add (or replace) the
+function of a PB_PHI_* quantity from model fit_model (1..6 or PB_MODEL_BEST) of a fit whose x
+is sigma in units of x_unit metres and whose y is the quantity in SI units (builder).";
+%feature("docstring") pb_phi_quantity_count
+"pb_phi_quantity_count() -> int: number of quantities a Phi model can hold (PB_PHI_COUNT).";
+%feature("docstring") pb_phi_quantity_key
+"pb_phi_quantity_key(index) -> str or None, e.g. 'S0_carman'.";
+%feature("docstring") pb_phi_quantity_unit
+"pb_phi_quantity_unit(index) -> str or None, e.g. '1/m'.";
+%feature("docstring") pb_phi_quantity_length_power
+"pb_phi_quantity_length_power(index) -> (status, power): the length power p of the quantity's
+dimension (its value scales as d_mean^p), e.g. -1 for 1/m, 2 for m^2.";
+%feature("docstring") pb_phi_setup_value_count
+"pb_phi_setup_value_count() -> int: number of setup values (PB_PHI_SETUP_COUNT).";
+%feature("docstring") pb_phi_setup_key
+"pb_phi_setup_key(index) -> str or None, e.g. 'd_mean'.";
+%feature("docstring") pb_phi_setup_unit
+"pb_phi_setup_unit(index) -> str or None, e.g. 'm'.";
 
 /* ---------------------------------------------------------------------------------------- */
 /* The C API itself                                                                          */

@@ -56,3 +56,15 @@ set_tests_properties(example_python_permeability PROPERTIES
   FAIL_REGULAR_EXPRESSION "Traceback|Error|failed:"
   LABELS "python;examples"
   TIMEOUT 300)
+
+# Packed-bed closures at run time from a Phi model: the paper's built-in set A, a few zones and a
+# field of cells (closure_cells on numpy arrays).
+add_test(NAME example_python_runtime_closure
+  COMMAND ${Python3_EXECUTABLE} "${CMAKE_CURRENT_SOURCE_DIR}/runtime_closure.py"
+  WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+set_tests_properties(example_python_runtime_closure PROPERTIES
+  ENVIRONMENT "${_pb_example_env}"
+  PASS_REGULAR_EXPRESSION "cells: [0-9]+ ok"
+  FAIL_REGULAR_EXPRESSION "Traceback|Error|failed:|checks failed"
+  LABELS "python;examples"
+  TIMEOUT 120)

@@ -44,11 +44,20 @@ Permeability from the pore network, and the shortest-path tortuosity (DESIGN.md 
     print(result.K, result.K_over_ergun, result.summary["tau_shortest"], result.tau_map.shape)
     result.write_vtk("network.vtk")
 
+Phi(sigma) at run time: a study's fitted functions (or the paper's) in a solver::
+
+    model = porebed.PhiModel.load("model.json")              # or PhiModel.builtin("paper-A")
+    c = model.closure(porebed.LAW_ERGUN, 6.072e-3, 0.6e-3, mu=1e-3, rho=998.0, velocity=0.01)
+    cells = model.closure_cells(porebed.LAW_ERGUN, d_mean, sigma)   # arrays: cells.d, cells.f
+    print(c["d"], c["f"], model.eval(6.072e-3, 0.6e-3).values["tau"])
+
 Constants of the C header are exported under their C names (``PB_OK``, ``PB_ERR_OUT_OF_RANGE``,
 ``PB_LOG_WARNING``, ``PB_COUNTS_FLOOR``, ``PB_PSD_TRUNCATE``, ``PB_CUMULATIVE_BY_MASS``,
 ``PB_DIRECT_S0_CARMAN``, ``PB_DIRECT_COUNT``, ``PB_BED_PERIODIC_X``, ``PB_BED_POROSITY_BOX``,
-``PB_REM_POROSITY``, ``PB_PATH_OK``, ``PB_AXIS_Z``, ``PB_PTM_TAU_MEAN``, ``PB_PORE_K``, ...) and without the
-``PB_`` prefix (``OK``, ``ERR_OUT_OF_RANGE``, ``LOG_WARNING``, ``COUNTS_FLOOR``, ``PATH_OK``, ...).
+``PB_REM_POROSITY``, ``PB_PATH_OK``, ``PB_AXIS_Z``, ``PB_PTM_TAU_MEAN``, ``PB_PORE_K``,
+``PB_LAW_NETWORK_ERGUN``, ``PB_PHI_S0_CARMAN``, ``PB_PHI_EXTRAPOLATE``, ``PB_PHI_VALUE_INVALID``,
+``PB_PHI_FIELD_NAME``, ``PB_PHI_SETUP_POROSITY``, ...) and without the ``PB_`` prefix (``OK``,
+``ERR_OUT_OF_RANGE``, ``LOG_WARNING``, ``COUNTS_FLOOR``, ``PATH_OK``, ``PHI_S0_CARMAN``, ...).
 """
 
 import atexit
@@ -200,10 +209,11 @@ def _remove_log_callback_at_exit():
 # (porebed.fitting), closures and tortuosity correlations (porebed.closures), beds and the
 # Radius Expansion Method (porebed.beds), geometric tortuosity by the Path Tracking Method
 # (porebed.ptm; porebed.tortuosity is the correlation function of porebed.closures), permeability
-# and shortest-path tortuosity from the pore network (porebed.pore)
+# and shortest-path tortuosity from the pore network (porebed.pore), Phi models at run time
+# (porebed.phi_model)
 # ---------------------------------------------------------------------------------------------
 
-from . import beds, closures, distribution, fitting, pore, ptm  # noqa: E402
+from . import beds, closures, distribution, fitting, phi_model, pore, ptm  # noqa: E402
 from .distribution import (Distribution, Moments, direct_properties,  # noqa: E402,F401
                            direct_property_keys, direct_property_units)
 from .fitting import (MODEL_COUNT, Fit, ModelInfo, fit_models,  # noqa: E402,F401
@@ -220,10 +230,14 @@ from .ptm import (TortuosityResult, path_status_name, ptm_option_defaults,  # no
                   tortuosity_grid)
 from .pore import (PermeabilityResult, permeability, pore_boundary_name,  # noqa: E402,F401
                    pore_option_defaults, pore_option_keys, pore_summary_keys, pore_summary_units)
+from .phi_model import (CellClosures, PhiModel, PhiParams, PhiQuantity,  # noqa: E402,F401
+                        PhiValues, phi_model_builtin_names, phi_quantity_keys,
+                        phi_quantity_length_power, phi_quantity_units, phi_setup_keys,
+                        phi_setup_units)
 
 __all__ = sorted(set(_constant_names) | set(distribution.__all__) | set(fitting.__all__)
                  | set(closures.__all__) | set(beds.__all__) | set(ptm.__all__)
-                 | set(pore.__all__) | {
+                 | set(pore.__all__) | set(phi_model.__all__) | {
     "Error", "VersionInfo", "HEADER_VERSION",
     "version", "version_string", "abi_version", "build_info", "status_name", "status_string",
     "last_error", "clear_error", "set_log_callback", "set_memory_limit", "memory_limit",

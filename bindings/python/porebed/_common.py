@@ -30,8 +30,10 @@ class Error(Exception):
             call the text of ``pb_last_error()`` right after it, e.g. ``"pb_psd_create_gaussian:
             sigma = -1 is out of range; it must be >= 0 (metres)"``.
         report: for a bed generation that did not converge (PB_ERR_NOT_CONVERGED) or was
-            cancelled (PB_ERR_CANCELLED), the report dict of the run (see Bed.generate());
-            None for every other error.
+            cancelled (PB_ERR_CANCELLED), the report dict of the run (see Bed.generate()); for
+            PhiModel.closure_cells(..., extrapolate=True) failing at some cells
+            (PB_ERR_OUT_OF_RANGE), the CellClosures of all cells, NaN and PHI_VALUE_INVALID at
+            the failed ones; None for every other error.
     """
 
     def __init__(self, status, message=None, report=None):

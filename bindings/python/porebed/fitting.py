@@ -211,6 +211,18 @@ class Fit(OwnedHandle):
         self._call(capi.pb_fit_stderrs, m, out)
         return out
 
+    def covariance(self, model=capi.PB_MODEL_BEST):
+        """Covariance of p1..pk in the printed form, a (k, k) float64 array (pb_fit_covariance):
+        the covariance of the internal parameters scaled by RSS/(n - k) and carried to the
+        printed form by the Jacobian of the map between the two; its diagonal is the square of
+        stderrs(). NaN everywhere where the Jacobian is rank deficient (see note()).
+        Error(PB_ERR_OUT_OF_RANGE) if the model was not fitted."""
+        m = self._model(model)
+        k = self._n_params(m)
+        out = _np.empty(k * k, dtype=_np.float64)
+        self._call(capi.pb_fit_covariance, m, out)
+        return out.reshape(k, k)
+
     def statistics(self, model=capi.PB_MODEL_BEST):
         """Dict of the fit statistics keyed by fit_statistic_keys(): rss, aic, aicc, delta_aic,
         weight (Akaike), whiteness_zeta, whiteness_critical, ljung_box_q, ljung_box_p, ...

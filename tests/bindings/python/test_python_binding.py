@@ -2042,6 +2042,547 @@ def _axis_value(axis):
 
 
 # ---------------------------------------------------------------------------------------------
+# Phi(sigma) at run time (porebed.phi_model): the paper's built-in models against its printed
+# equations, a model built from porebed fits against the fits, geometric similarity, closures for
+# one cell and for many, the range policy and the builder.
+# ---------------------------------------------------------------------------------------------
+
+def paper_eq11(s_mm):
+    """The paper's container porosity (set A), Eq. 11, sigma in mm."""
+    return 0.4124 - 0.0005 * s_mm - 0.0013 * s_mm ** 2
+
+
+def paper_eq19(s_mm):
+    """The paper's Carman specific surface [1/m], Eq. 19."""
+    return 1001 - 9.6 * np.exp(2 * s_mm)
+
+
+def paper_eq20(s_mm):
+    """The paper's geometric tortuosity, Eq. 20."""
+    return 1.208 + 0.006 * np.exp(1.54 * s_mm)
+
+
+_PHI_SIGMAS_MM = (0.0001, 0.1, 0.45, 0.6, 1.15)
+_PHI_MU, _PHI_RHO, _PHI_V = 1.0e-3, 998.2, 0.01
+
+
+def _study_like_fits():
+    """Fits of synthetic study-like data over the paper's 25 sigmas [mm]: a porosity (quadratic
+    plus noise, all six models), S0_carman (exponential, M4 only) and K (linear plus noise)."""
+    rng = np.random.default_rng(11)
+    s = np.array(PAPER_SIGMAS_MM)
+    porosity = (0.413 - 0.004 * s + 0.006 * s ** 2) * (1 + 2e-3 * rng.standard_normal(s.size))
+    s0 = (1000 - 12 * np.exp(1.5 * s)) * (1 + 2e-4 * rng.standard_normal(s.size))
+    k = 6.5e-9 * (1 + 0.05 * s) * (1 + 1e-2 * rng.standard_normal(s.size))
+    return (porebed.fit_models(s, porosity), porebed.fit_models(s, s0, models=(4,)),
+            porebed.fit_models(s, k))
+
+
+def _study_like_model(folder):
+    """(the three fits, the model built from them, written to folder and loaded back)."""
+    fits = _study_like_fits()
+    phi, s0, k = fits
+    with porebed.PhiModel.create(D_MEAN) as built:
+        built.add_fit("porosity", phi)                       # MODEL_BEST
+        built.add_fit(porebed.PHI_S0_CARMAN, s0, model=4)    # by index
+        built.add_fit("K", k, porebed.MODEL_BEST, x_unit=1e-3)
+        built.set_text("name", "synthetic")
+        built.set_text(porebed.PHI_FIELD_SOURCE_SHA256, "ab" * 32)
+        built.set_setup("n_particles", 10000)
+        built.set_setup(porebed.PHI_SETUP_POROSITY, 0.413)
+        path = pathlib.Path(folder) / "model.json"
+        built.write(path)
+    return fits, porebed.PhiModel.load(path)
+
+
+class PhiModelTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.folder = tempfile.TemporaryDirectory(prefix="porebed-phi-")
+        cls.fits, cls.model = _study_like_model(cls.folder.name)
+        cls.paper_a = porebed.PhiModel.builtin("paper-A")
+
+    @classmethod
+    def tearDownClass(cls):
+        for obj in (cls.model, cls.paper_a) + cls.fits:
+            obj.close()
+        cls.folder.cleanup()
+
+    def test_lists_and_constants(self):
+        keys = porebed.phi_quantity_keys()
+        self.assertEqual(len(keys), porebed.PHI_COUNT)
+        self.assertEqual(capi.pb_phi_quantity_count(), porebed.PB_PHI_COUNT)
+        self.assertEqual(keys[porebed.PHI_S0_CARMAN], "S0_carman")
+        self.assertEqual(keys[:3], ("porosity", "porosity_bbox", "Vs"))
+        units = porebed.phi_quantity_units()
+        self.assertEqual(list(units), list(keys))
+        self.assertEqual((units["K"], units["S0_carman"], units["tau"]), ("m^2", "1/m", "1"))
+        for key, power in (("porosity", 0), ("Vs", 3), ("lc", 1), ("Sp", 2), ("S0_kozeny", -1),
+                           ("tau", 0), ("K_core", 2), ("direct_S0_carman", -1)):
+            self.assertEqual(porebed.phi_quantity_length_power(key), power, key)
+            self.assertEqual(porebed.phi_quantity_length_power(keys.index(key)), power, key)
+        self.assertEqual(porebed.phi_setup_keys(),
+                         ("d_mean", "porosity", "n_particles", "n_fractions", "expansion_factor",
+                          "seeds", "beds"))
+        self.assertEqual(capi.pb_phi_setup_value_count(), porebed.PHI_SETUP_COUNT)
+        self.assertEqual(porebed.phi_setup_units()["d_mean"], "m")
+        self.assertEqual(porebed.phi_model_builtin_names(), ("paper-A", "paper-B"))
+        # the new constants, with and without the PB_ prefix
+        self.assertEqual((porebed.LAW_NETWORK_ERGUN, porebed.LAW_NETWORK_MACDONALD_SMOOTH,
+                          porebed.PB_LAW_NETWORK_MACDONALD_ROUGH), (5, 6, 7))
+        self.assertEqual(porebed.PHI_EXTRAPOLATE, 1)
+        self.assertEqual((porebed.PHI_VALUE_ABSENT, porebed.PHI_VALUE_EXTRAPOLATED,
+                          porebed.PHI_VALUE_NO_UNCERTAINTY, porebed.PB_PHI_VALUE_INVALID),
+                         (1, 2, 4, 8))
+        self.assertEqual((porebed.PHI_FIELD_NAME, porebed.PB_PHI_FIELD_ORIGIN), (0, 9))
+        self.assertEqual((porebed.PHI_SETUP_D_MEAN, porebed.PHI_SETUP_BEDS), (0, 6))
+        self.assertEqual((porebed.PHI_POROSITY, porebed.PHI_K, porebed.PHI_TAU), (0, 13, 10))
+        for name in ("PhiModel", "phi_quantity_keys", "phi_model_builtin_names", "CellClosures",
+                     "PHI_S0_CARMAN", "LAW_NETWORK_ERGUN", "PB_PHI_EXTRAPOLATE"):
+            self.assertIn(name, porebed.__all__)
+
+    def test_paper_a_is_the_papers_equations(self):
+        m = self.paper_a
+        self.assertEqual((m.name, m.set, m.origin, m.container), ("paper-A", "A",
+                                                                 "builtin:paper-A", "walls"))
+        self.assertIn("Sobieski", m.source)
+        self.assertEqual(m.source_sha256, "")
+        self.assertEqual(m.text(porebed.PHI_FIELD_NAME), m.text("name"))
+        self.assertTrue(m.producer.startswith("porebed "), m.producer)
+        self.assertEqual(m.format_version, 1)
+        setup = m.setup
+        self.assertEqual(list(setup), list(porebed.phi_setup_keys()))
+        self.assertEqual((setup["d_mean"], setup["porosity"], setup["expansion_factor"]),
+                         (D_MEAN, 0.413, 1e-4))
+        self.assertAlmostEqual(m.range[0] / (0.0001e-3 / D_MEAN), 1, delta=1e-14)
+        self.assertAlmostEqual(m.range[1] / (1.15e-3 / D_MEAN), 1, delta=1e-14)
+        self.assertIn("tau", m.quantities)
+        self.assertNotIn("K", m.quantities)
+        self.assertEqual(len(m.quantities), 17)
+        for s_mm in _PHI_SIGMAS_MM:
+            v = m.eval(D_MEAN, s_mm * 1e-3)
+            self.assertIsInstance(v, porebed.PhiValues)
+            self.assertEqual(list(v.values), list(porebed.phi_quantity_keys()))
+            self.assertAlmostEqual(v.values["porosity"] / paper_eq11(s_mm), 1, delta=1e-12)
+            self.assertAlmostEqual(v.values["S0_carman"] / paper_eq19(s_mm), 1, delta=1e-12)
+            self.assertAlmostEqual(v.values["tau"] / paper_eq20(s_mm), 1, delta=1e-12)
+            # Eq. 12, lc [m] = 0.0998 + 0.00008 s + 0.0025 s^2
+            self.assertAlmostEqual(v.values["lc"] / (0.0998 + 8e-5 * s_mm + 0.0025 * s_mm ** 2),
+                                   1, delta=1e-12)
+            self.assertEqual(v.flags["porosity"], porebed.PHI_VALUE_NO_UNCERTAINTY)
+            self.assertTrue(math.isnan(v.sd["porosity"]))
+            self.assertTrue(math.isnan(v.values["K"]))
+            self.assertEqual(v.flags["K"], porebed.PHI_VALUE_ABSENT)
+        # the printed parameters in the model's variables: x = sigma/d_mean, y = S0 d_mean
+        q = m.quantity("S0_carman")
+        self.assertIsInstance(q, porebed.PhiQuantity)
+        self.assertEqual((q.model, q.n_params, q.n_points), (4, 3, 0))
+        self.assertIsNone(m.quantity("K"))
+        params, covariance = m.params(porebed.PHI_S0_CARMAN)
+        self.assertEqual(covariance.shape, (3, 3))
+        self.assertTrue(np.all(np.isnan(covariance)))
+        x = 0.6e-3 / D_MEAN
+        self.assertAlmostEqual(porebed.model_eval(4, params, x) / D_MEAN / paper_eq19(0.6), 1,
+                               delta=1e-12)
+
+    def test_paper_a_closures_are_the_laws_at_the_equations(self):
+        for s_mm in (0.1, 0.6, 1.15):
+            phi, s0, tau = paper_eq11(s_mm), paper_eq19(s_mm), paper_eq20(s_mm)
+            for law in (porebed.LAW_ERGUN, porebed.LAW_MACDONALD_SMOOTH,
+                        porebed.LAW_MACDONALD_ROUGH, porebed.LAW_KOZENY_CARMAN,
+                        porebed.LAW_KOZENY_CARMAN_PAPER):
+                c = self.paper_a.closure(law, D_MEAN, s_mm * 1e-3, mu=_PHI_MU, rho=_PHI_RHO,
+                                         velocity=_PHI_V)
+                self.assertEqual(list(c), list(porebed.closure_value_keys()) + ["extrapolated"])
+                self.assertIs(c["extrapolated"], False)
+                a, b = porebed.closure_coefficients(law, phi, 6 / s0, tau)
+                self.assertAlmostEqual(c["A"] / a, 1, delta=1e-12)
+                if b > 0:
+                    self.assertAlmostEqual(c["B"] / b, 1, delta=1e-12)
+                self.assertEqual(c["d"], c["A"])
+                self.assertEqual(c["f"], 2 * c["B"])
+                self.assertAlmostEqual(c["porosity"], phi, delta=1e-15)
+                self.assertAlmostEqual(c["d32"] * s0 / 6, 1, delta=1e-12)
+                self.assertAlmostEqual(c["pressure_gradient"] / porebed.pressure_gradient(
+                    c["A"], c["B"], _PHI_MU, _PHI_RHO, _PHI_V), 1, delta=1e-14)
+                if law == porebed.LAW_KOZENY_CARMAN_PAPER:
+                    self.assertAlmostEqual(c["tau"], tau, delta=1e-12)
+                else:
+                    self.assertEqual(c["tau"], 1.0)
+        with self.assertRaises(porebed.Error) as caught:
+            self.paper_a.closure(porebed.LAW_NETWORK_ERGUN, D_MEAN, 0.6e-3, mu=_PHI_MU,
+                                 rho=_PHI_RHO, velocity=_PHI_V)
+        self.assertEqual(caught.exception.status, porebed.ERR_UNSUPPORTED)
+        self.assertIn("no function for K", caught.exception.message)
+
+    def test_paper_b_has_no_porosity(self):
+        with porebed.PhiModel.builtin("paper-B") as b:
+            self.assertEqual((b.set, b.setup["expansion_factor"]), ("B", 1e-3))
+            v = b.eval(D_MEAN, 0.6e-3)
+            self.assertTrue(math.isnan(v.values["porosity"]))
+            self.assertEqual(v.flags["porosity"], porebed.PHI_VALUE_ABSENT)
+            self.assertAlmostEqual(v.values["tau"], paper_eq20(0.6), delta=1e-12)
+            self.assertNotIn("porosity", b.quantities)
+            for call in (lambda: b.closure(porebed.LAW_ERGUN, D_MEAN, 0.6e-3, mu=_PHI_MU,
+                                           rho=_PHI_RHO, velocity=_PHI_V),
+                         lambda: b.closure_cells(porebed.LAW_KOZENY_CARMAN, D_MEAN, [0.6e-3])):
+                with self.assertRaises(porebed.Error) as caught:
+                    call()
+                self.assertEqual(caught.exception.status_name, "PB_ERR_UNSUPPORTED")
+                self.assertIn("porosity", caught.exception.message)
+
+    def test_a_model_from_fits_gives_the_fits_values(self):
+        phi, s0, k = self.fits
+        m = self.model
+        self.assertEqual(m.quantities, ("porosity", "S0_carman", "K"))
+        self.assertEqual((m.name, m.source_sha256, m.format_version), ("synthetic", "ab" * 32, 1))
+        self.assertEqual(m.origin, str(pathlib.Path(self.folder.name) / "model.json"))
+        self.assertEqual((m.setup["d_mean"], m.setup["n_particles"], m.setup["porosity"]),
+                         (D_MEAN, 10000.0, 0.413))
+        self.assertTrue(math.isnan(m.setup["seeds"]))
+        self.assertAlmostEqual(m.range[0], 0.0001e-3 / D_MEAN, delta=1e-20)
+        self.assertAlmostEqual(m.range[1], 1.15e-3 / D_MEAN, delta=1e-15)
+        q = m.quantity("S0_carman")
+        self.assertEqual((q.model, q.n_params, q.n_points), (4, 3, 25))
+        self.assertEqual(m.quantity("porosity").model, phi.best)
+        for s_mm in PAPER_SIGMAS_MM:
+            v = m.eval(D_MEAN, s_mm * 1e-3)
+            self.assertAlmostEqual(v.values["porosity"] / phi.eval(s_mm), 1, delta=1e-12)
+            self.assertAlmostEqual(v.values["S0_carman"] / s0.eval(s_mm, 4), 1, delta=1e-12)
+            self.assertAlmostEqual(v.values["K"] / k.eval(s_mm), 1, delta=1e-12)
+            self.assertTrue(math.isnan(v.values["tau"]))
+            for key in ("porosity", "S0_carman", "K"):
+                self.assertEqual(v.flags[key], 0, key)
+                self.assertGreater(v.sd[key], 0, key)
+        # The printed parameters in x = sigma/d_mean are the fit's (x in mm) rescaled: M4's p1,
+        # p2 by d_mean (y = S0 d_mean), p3 by d_mean in mm; the covariance alike.
+        params, covariance = m.params("S0_carman")
+        scale = np.array([D_MEAN, D_MEAN, D_MEAN * 1e3])
+        np.testing.assert_allclose(params, s0.params(4) * scale, rtol=1e-10)
+        np.testing.assert_allclose(covariance, s0.covariance(4) * np.outer(scale, scale),
+                                   rtol=1e-8)
+
+    def test_fit_covariance(self):
+        for fit in self.fits:
+            c = fit.covariance()
+            k = fit.model_info().n_params
+            self.assertEqual(c.shape, (k, k))
+            np.testing.assert_allclose(c, c.T, rtol=1e-12)
+            np.testing.assert_allclose(np.sqrt(np.diag(c)), fit.stderrs(), rtol=1e-12)
+            np.testing.assert_array_equal(c, fit.covariance(fit.best))
+        with porebed.fit_models(FitTest.x, FitTest.y, models=(2,)) as exact:
+            self.assertEqual(exact.covariance(2).shape, (3, 3))
+        y = FitTest.y + 0.01 * np.sin(7 * FitTest.x)
+        status, handle = capi.pb_fit_models(FitTest.x, y, None, porebed.MODEL_MASK_ALL)
+        self.assertEqual(status, 0)
+        try:
+            out = np.zeros(9)
+            self.assertEqual(capi.pb_fit_covariance(handle, 2, out), 0)
+            with porebed.fit_models(FitTest.x, y) as same:
+                np.testing.assert_array_equal(out.reshape(3, 3), same.covariance(2))
+                self.assertTrue(np.all(np.isfinite(out)))
+        finally:
+            capi.pb_fit_destroy(handle)
+
+    def test_geometric_similarity(self):
+        s = 2e-3 / D_MEAN  # the same beds made of 2 mm spheres
+        for s_mm in (0.1, 0.5, 1.0):
+            for m in (self.model, self.paper_a):
+                ref = m.eval(D_MEAN, s_mm * 1e-3)
+                v = m.eval(D_MEAN * s, s_mm * 1e-3 * s)
+                for key in m.quantities:
+                    p = porebed.phi_quantity_length_power(key)
+                    self.assertAlmostEqual(v.values[key] / s ** p / ref.values[key], 1,
+                                           delta=1e-14, msg=key)
+            ref, v = self.model.eval(D_MEAN, s_mm * 1e-3), self.model.eval(D_MEAN * s,
+                                                                            s_mm * 1e-3 * s)
+            self.assertAlmostEqual(v.values["S0_carman"] * s / ref.values["S0_carman"], 1,
+                                   delta=1e-14)
+            self.assertAlmostEqual(v.values["K"] / s ** 2 / ref.values["K"], 1, delta=1e-14)
+            self.assertAlmostEqual(v.sd["K"] / s ** 2 / ref.sd["K"], 1, delta=1e-12)
+            self.assertAlmostEqual(v.values["porosity"], ref.values["porosity"], delta=1e-15)
+
+    def test_closure_cells_are_closure_cell_by_cell(self):
+        n = 300
+        i = np.arange(n)
+        d = 1e-3 + 9e-3 * i / n  # 1 .. 10 mm
+        sigma = d * (0.0001e-3 + (1.15e-3 - 0.0001e-3) * (i % 97) / 96.0) / D_MEAN
+        for m, law in ((self.model, porebed.LAW_ERGUN), (self.model, porebed.LAW_KOZENY_CARMAN),
+                       (self.model, porebed.LAW_NETWORK_ERGUN),
+                       (self.model, porebed.LAW_NETWORK_MACDONALD_ROUGH),
+                       (self.paper_a, porebed.LAW_KOZENY_CARMAN_PAPER),
+                       (self.paper_a, porebed.LAW_MACDONALD_SMOOTH)):
+            cells = m.closure_cells(law, d, sigma)
+            self.assertIsInstance(cells, porebed.CellClosures)
+            self.assertEqual((cells.d.shape, cells.flags.dtype), ((n,), np.int32))
+            np.testing.assert_array_equal(cells.flags, 0)
+            for j in range(0, n, 23):
+                c = m.closure(law, d[j], sigma[j], mu=_PHI_MU, rho=_PHI_RHO, velocity=_PHI_V)
+                self.assertEqual(cells.d[j], c["d"])
+                self.assertEqual(cells.f[j], c["f"])
+                self.assertEqual(cells.porosity[j], c["porosity"])
+        # the network law: A = 1/K of the model, B Ergun's at its porosity and d32
+        c = self.model.closure(porebed.LAW_NETWORK_ERGUN, 3e-3, 0.2e-3, mu=_PHI_MU, rho=_PHI_RHO,
+                               velocity=_PHI_V)
+        v = self.model.eval(3e-3, 0.2e-3).values
+        self.assertAlmostEqual(c["K"] / v["K"], 1, delta=1e-15)
+        self.assertAlmostEqual(c["B"] / porebed.closure_coefficients(
+            porebed.LAW_ERGUN, v["porosity"], 6 / v["S0_carman"]).B, 1, delta=1e-14)
+        # broadcasting: one d_mean for every sigma, a 2-D field, lists, no cell at all
+        sig = np.array([[0.1e-3, 0.2e-3, 0.3e-3], [0.4e-3, 0.5e-3, 0.6e-3]])
+        grid = self.paper_a.closure_cells(porebed.LAW_ERGUN, D_MEAN, sig)
+        self.assertEqual(grid.d.shape, (2, 3))
+        flat = self.paper_a.closure_cells(porebed.LAW_ERGUN, [D_MEAN] * 6, list(sig.ravel()))
+        np.testing.assert_array_equal(grid.f.ravel(), flat.f)
+        np.testing.assert_array_equal(grid.porosity.ravel(), flat.porosity)
+        strided = self.paper_a.closure_cells(porebed.LAW_ERGUN, np.full((2, 6), D_MEAN)[:, ::2],
+                                             np.asfortranarray(sig))
+        np.testing.assert_array_equal(strided.d, grid.d)
+        empty = self.paper_a.closure_cells(porebed.LAW_ERGUN, D_MEAN, [])
+        self.assertEqual(empty.d.shape, (0,))
+        # the low-level call with only some outputs
+        d_out, flags_out = np.zeros(6), np.full(6, -1, dtype=np.int32)
+        status, handle = capi.pb_phi_model_builtin("paper-A")
+        try:
+            self.assertEqual(capi.pb_phi_model_closure_cells(
+                handle, porebed.LAW_ERGUN, np.full(6, D_MEAN), sig.ravel(), 0, d_out, None, None,
+                flags_out), 0)
+        finally:
+            capi.pb_phi_model_destroy(handle)
+        np.testing.assert_array_equal(d_out, flat.d)
+        np.testing.assert_array_equal(flags_out, 0)
+
+    def test_range_policy(self):
+        a = self.paper_a
+        with self.assertRaises(porebed.Error) as caught:
+            a.eval(D_MEAN, 1.5e-3)
+        e = caught.exception
+        self.assertEqual(e.status, porebed.ERR_OUT_OF_RANGE)
+        self.assertIn("PB_PHI_EXTRAPOLATE", e.message)
+        self.assertIn("0.00115", e.message)  # the range in sigma at this d_mean
+        v = a.eval(D_MEAN, 1.5e-3, extrapolate=True)
+        self.assertEqual(v.flags["porosity"],
+                         porebed.PHI_VALUE_EXTRAPOLATED | porebed.PHI_VALUE_NO_UNCERTAINTY)
+        self.assertEqual(v.flags["K"], porebed.PHI_VALUE_ABSENT)
+        self.assertAlmostEqual(v.values["porosity"], paper_eq11(1.5), delta=1e-12)
+        # the range is in sigma/d_mean: 1.5 mm is inside it at twice the paper's d_mean
+        self.assertEqual(a.eval(2 * D_MEAN, 1.5e-3).flags["porosity"],
+                         porebed.PHI_VALUE_NO_UNCERTAINTY)
+        a.eval(D_MEAN, 1.15e-3)     # both ends are inside
+        a.eval(D_MEAN, 0.0001e-3)
+        kw = dict(mu=_PHI_MU, rho=_PHI_RHO, velocity=_PHI_V)
+        with self.assertRaises(porebed.Error) as caught:
+            a.closure(porebed.LAW_ERGUN, D_MEAN, 2e-3, **kw)
+        self.assertEqual(caught.exception.status, porebed.ERR_OUT_OF_RANGE)
+        c = a.closure(porebed.LAW_ERGUN, D_MEAN, 2e-3, extrapolate=True, **kw)
+        self.assertIs(c["extrapolated"], True)
+        self.assertAlmostEqual(c["porosity"], paper_eq11(2.0), delta=1e-12)
+        # cells: outside refused (naming the cell) or flagged; beyond the law's domain, NaN
+        sigma = np.array([0.1e-3, 2e-3, 0.2e-3])
+        with self.assertRaises(porebed.Error) as caught:
+            a.closure_cells(porebed.LAW_ERGUN, D_MEAN, sigma)
+        self.assertIn("cell 1", caught.exception.message)
+        self.assertIsNone(caught.exception.report)
+        cells = a.closure_cells(porebed.LAW_ERGUN, D_MEAN, sigma, extrapolate=True)
+        np.testing.assert_array_equal(cells.flags, [0, porebed.PHI_VALUE_EXTRAPOLATED, 0])
+        self.assertEqual(cells.d[1], c["d"])
+        sigma[1] = 30e-3  # Eq. 11 extrapolated that far is below 0
+        with self.assertRaises(porebed.Error) as caught:
+            a.closure_cells(porebed.LAW_ERGUN, D_MEAN, sigma, extrapolate=True)
+        e = caught.exception
+        self.assertEqual(e.status_name, "PB_ERR_OUT_OF_RANGE")
+        self.assertIn("cell 1", e.message)
+        self.assertIsInstance(e.report, porebed.CellClosures)
+        self.assertEqual(e.report.flags[1],
+                         porebed.PHI_VALUE_EXTRAPOLATED | porebed.PHI_VALUE_INVALID)
+        self.assertTrue(np.isnan(e.report.d[1]) and np.isnan(e.report.porosity[1]))
+        np.testing.assert_array_equal(e.report.flags[[0, 2]], 0)
+        self.assertEqual(e.report.d[0], cells.d[0])
+        self.assertEqual(e.report.f[2], cells.f[2])
+        with self.assertRaises(porebed.Error) as caught:  # one cell: closure() says why
+            a.closure(porebed.LAW_ERGUN, D_MEAN, 30e-3, extrapolate=True, **kw)
+        self.assertIn("porosity", caught.exception.message)
+
+    def test_builder(self):
+        path = pathlib.Path(self.folder.name) / "built.json"
+        with porebed.PhiModel.create(2e-3) as m:
+            self.assertEqual(m.origin, "created")
+            self.assertEqual(m.quantities, ())
+            self.assertTrue(all(math.isnan(x) for x in m.range))
+            self.assertEqual(m.setup["d_mean"], 2e-3)
+            # refusals, each leaving the model as it was
+            refusals = [
+                (lambda: m.write(path), "PB_ERR_OUT_OF_RANGE", "no function"),
+                (lambda: m.set_text("origin", "x"), "PB_ERR_OUT_OF_RANGE", "read-only"),
+                (lambda: m.set_text("source_sha256", "abc"), "PB_ERR_INVALID_ARGUMENT", "SHA-256"),
+                (lambda: m.set_text("name", "a\nb"), "PB_ERR_INVALID_ARGUMENT", "control"),
+                (lambda: m.set_setup("d_mean", 1e-3), "PB_ERR_OUT_OF_RANGE", "PB_PHI_SETUP_D_MEAN"),
+                (lambda: m.set_setup("seeds", 2.5), "PB_ERR_OUT_OF_RANGE", "whole number"),
+                (lambda: m.add_function("S0_carman", 4, [1001, -9.6], x_min=0, x_max=1.15),
+                 "PB_ERR_OUT_OF_RANGE", "n_params"),
+                (lambda: m.add_function("S0_carman", 4, [1001, -9.6, 2], np.diag([1, -1, 1]),
+                                        x_min=0, x_max=1.15),
+                 "PB_ERR_INVALID_ARGUMENT", "positive definite"),
+                (lambda: m.add_function("S0_carman", 4, [1001, -9.6, 2], x_min=1.15, x_max=0),
+                 "PB_ERR_OUT_OF_RANGE", "x_min"),
+                (lambda: m.add_fit("porosity", self.fits[1], model=2), "PB_ERR_OUT_OF_RANGE",
+                 "not fitted"),
+                (lambda: m.add_fit(porebed.PHI_COUNT, self.fits[0]), "PB_ERR_OUT_OF_RANGE",
+                 "quantity"),
+                (lambda: m.add_fit("porosity", self.fits[0], x_unit=0), "PB_ERR_OUT_OF_RANGE",
+                 "x_unit"),
+            ]
+            for call, status, needle in refusals:
+                with self.assertRaises(porebed.Error) as caught:
+                    call()
+                self.assertEqual(caught.exception.status_name, status)
+                self.assertIn(needle, caught.exception.message)
+                self.assertEqual(m.quantities, ())
+            self.assertFalse(path.exists())
+            # a published function (the paper's Eq. 19, sigma in mm) with and without covariance
+            m.add_function("S0_carman", 4, [1001, -9.6, 2], x_min=0.0001, x_max=1.15)
+            v = m.eval(2e-3, 0.6e-3)  # y is S0 at this model's d_mean, x sigma in mm
+            self.assertAlmostEqual(v.values["S0_carman"] / paper_eq19(0.6), 1, delta=1e-12)
+            self.assertEqual(v.flags["S0_carman"], porebed.PHI_VALUE_NO_UNCERTAINTY)
+            m.add_function("porosity", 2, (0.4124, -0.0005, -0.0013), np.diag([1e-8, 1e-8, 1e-8]),
+                           x_min=0.0001, x_max=1.15, x_unit=1e-3, n_points=75)
+            q = m.quantity("porosity")
+            self.assertEqual((q.model, q.n_params, q.n_points), (2, 3, 75))
+            self.assertAlmostEqual(q.x_min / (0.0001e-3 / 2e-3), 1, delta=1e-14)
+            self.assertAlmostEqual(q.x_max / (1.15e-3 / 2e-3), 1, delta=1e-14)
+            self.assertEqual(m.eval(2e-3, 0.5e-3).flags["porosity"], 0)
+            m.add_fit("K", self.fits[2])  # the fit's x is sigma in mm; its y K at this d_mean
+            self.assertEqual(m.quantities, ("porosity", "S0_carman", "K"))
+            self.assertAlmostEqual(m.eval(2e-3, 0.6e-3).values["K"] / self.fits[2].eval(0.6), 1,
+                                   delta=1e-12)
+            m.add_function("porosity", 1, [0.4, 0.0], x_min=0.0001, x_max=1.15)  # replaced
+            self.assertEqual(m.quantity("porosity").model, 1)
+            m.set_text("description", "a test")
+            m.set_text(porebed.PHI_FIELD_PORE_WALLS, "slip")
+            m.set_setup("beds", 75)
+            m.set_setup(porebed.PHI_SETUP_EXPANSION_FACTOR, 1e-4)
+            m.set_setup("beds", math.nan)  # cleared
+            m.write(path)
+        with porebed.PhiModel.load(path) as back:
+            self.assertEqual((back.description, back.pore_walls), ("a test", "slip"))
+            self.assertTrue(math.isnan(back.setup["beds"]))
+            self.assertEqual(back.setup["expansion_factor"], 1e-4)
+            self.assertEqual(back.quantities, ("porosity", "S0_carman", "K"))
+            self.assertTrue(back.producer.startswith("porebed "))
+
+    def test_unknown_quantities_are_skipped_with_a_warning(self):
+        import json
+        text = json.loads((pathlib.Path(self.folder.name) / "model.json").read_text())
+        text["quantities"]["future_quantity"] = text["quantities"]["K"]
+        path = pathlib.Path(self.folder.name) / "future.json"
+        path.write_text(json.dumps(text))
+        messages = []
+        previous = porebed.set_log_callback(lambda level, message: messages.append(message))
+        try:
+            with porebed.PhiModel.load(path) as m:
+                self.assertEqual(m.quantities, ("porosity", "S0_carman", "K"))
+        finally:
+            porebed.set_log_callback(previous)
+        self.assertTrue(any("future_quantity" in message for message in messages), messages)
+
+    def test_threads_share_one_model(self):
+        d = np.linspace(2e-3, 8e-3, 20000)
+        sigma = 0.1 * d
+        serial = self.model.closure_cells(porebed.LAW_ERGUN, d, sigma)
+        results, errors = [None] * 4, []
+
+        def work(t):
+            try:
+                part = slice(5000 * t, 5000 * (t + 1))
+                for _ in range(5):
+                    results[t] = self.model.closure_cells(porebed.LAW_ERGUN, d[part], sigma[part])
+            except Exception as e:  # pragma: no cover - reported below
+                errors.append(e)
+
+        threads = [threading.Thread(target=work, args=(t,)) for t in range(4)]
+        with porebed.PhiModel.create(D_MEAN) as building:
+            for t in threads:
+                t.start()
+            for _ in range(50):  # a builder on another model, and reads of this one, meanwhile
+                building.set_text("name", "x")
+                self.model.eval(3e-3, 0.3e-3)
+            for t in threads:
+                t.join()
+        self.assertEqual(errors, [])
+        np.testing.assert_array_equal(np.concatenate([r.d for r in results]), serial.d)
+        np.testing.assert_array_equal(np.concatenate([r.porosity for r in results]),
+                                      serial.porosity)
+
+    def test_builder_and_readers_of_one_model(self):
+        with porebed.PhiModel.create(D_MEAN) as m:
+            m.add_function("porosity", 2, [0.41, -0.0005, -0.0013], x_min=0.0001, x_max=1.15)
+            m.add_function("S0_carman", 4, [1001, -9.6, 2], x_min=0.0001, x_max=1.15)
+            stop, errors = threading.Event(), []
+
+            def read():
+                try:
+                    while not stop.is_set():
+                        m.closure_cells(porebed.LAW_ERGUN, D_MEAN, np.full(2000, 0.5e-3))
+                        m.eval(D_MEAN, 0.5e-3)
+                except Exception as e:  # pragma: no cover - reported below
+                    errors.append(e)
+
+            readers = [threading.Thread(target=read) for _ in range(2)]
+            for t in readers:
+                t.start()
+            try:
+                for i in range(200):  # each waits for the readers, and they for it
+                    m.add_function("porosity", 2, [0.41 + 1e-4 * (i % 2), -0.0005, -0.0013],
+                                   x_min=0.0001, x_max=1.15)
+                    m.set_text("name", "n%d" % i)
+            finally:
+                stop.set()
+                for t in readers:
+                    t.join()
+            self.assertEqual(errors, [])
+            self.assertEqual(m.name, "n199")
+
+    def test_lifetime_and_low_level(self):
+        with porebed.PhiModel.builtin("paper-A") as m:
+            self.assertIs(copy.copy(m), m)
+            self.assertIn("paper-A", repr(m))
+            with self.assertRaises(TypeError):
+                pickle.dumps(m)
+        self.assertTrue(m.closed)
+        self.assertIn("closed", repr(m))
+        with self.assertRaises(porebed.Error) as caught:
+            m.eval(D_MEAN, SIGMA)
+        self.assertEqual(caught.exception.status_name, "PB_ERR_NULL_POINTER")
+        self.assertIn("model", caught.exception.message)
+        self.assertIn("was closed", caught.exception.message)
+        with self.assertRaises(TypeError):
+            porebed.PhiModel()
+        status, handle = capi.pb_phi_model_builtin("paper-A")
+        self.assertEqual(status, 0)
+        try:
+            self.assertEqual(capi.pb_phi_model_info(handle)[:3], (0, 1, 17))
+            self.assertEqual(capi.pb_phi_model_text(handle, porebed.PHI_FIELD_SET), "A")
+            values = np.zeros(porebed.PHI_COUNT)
+            self.assertEqual(capi.pb_phi_model_eval(handle, D_MEAN, SIGMA, 0, porebed.PHI_COUNT,
+                                                    values, None, None), 0)
+            self.assertAlmostEqual(values[porebed.PHI_POROSITY], paper_eq11(0.6), delta=1e-15)
+            out = np.zeros(porebed.CLOSURE_COUNT)
+            self.assertEqual(capi.pb_phi_model_closure(handle, porebed.LAW_ERGUN, D_MEAN, SIGMA,
+                                                       0, 1e-3, 998.0, 0.01, out), (0, 0))
+            params = np.zeros(3)
+            self.assertEqual(capi.pb_phi_model_params(handle, porebed.PHI_TAU, params, None), 0)
+            absent = capi.pb_phi_model_quantity(handle, porebed.PHI_K)
+            self.assertEqual(absent[:4] + absent[6:], (0, 0, 0, 0, 0))
+            self.assertTrue(math.isnan(absent[4]) and math.isnan(absent[5]))
+            self.assertEqual(capi.pb_phi_quantity_length_power(porebed.PHI_K), (0, 2))
+        finally:
+            capi.pb_phi_model_destroy(handle)
+        capi.pb_phi_model_destroy(None)
+        self.assertEqual(capi.pb_phi_model_info(None), (porebed.ERR_NULL_POINTER, None, None,
+                                                        None, None))
+
+
+# ---------------------------------------------------------------------------------------------
 # Bad-input matrix: each case must fail cleanly, with the documented status, a message naming
 # the argument, and no harm to the process or to other distributions.
 # ---------------------------------------------------------------------------------------------
@@ -3594,6 +4135,690 @@ def _read_only_array(n):
 
 
 
+# Phi models (porebed.phi_model). Model files go to the temporary folder of the bed rows.
+PM = porebed.PhiModel
+LE = porebed.LAW_ERGUN
+_KW = dict(mu=1e-3, rho=998.0, velocity=0.01)
+_S0_EQ19 = [1001, -9.6, 2]  # the paper's Eq. 19, M4 in sigma [mm]
+
+
+def _paper_a():
+    return PM.builtin("paper-A")
+
+
+def _closed_phi():
+    model = _paper_a()
+    model.close()
+    return model
+
+
+def _built_phi():
+    """A new model (builder) at the paper's d_mean with one function, the paper's Eq. 19."""
+    model = PM.create(D_MEAN)
+    model.add_function("S0_carman", 4, _S0_EQ19, x_min=0.0001, x_max=1.15)
+    return model
+
+
+def _with_phi(function, builtin="paper-A"):
+    """Run function(handle) on a fresh low-level built-in model; return its result."""
+    return _with_new(capi.pb_phi_model_builtin(builtin), capi.pb_phi_model_destroy, function)
+
+
+def _with_new_phi(function):
+    """Run function(handle) on a fresh low-level empty model (builder); return its result."""
+    return _with_new(capi.pb_phi_model_create(D_MEAN), capi.pb_phi_model_destroy, function)
+
+
+def _phi_json(change=None, drop=None):
+    """The text of a valid hand-written model file (printed parameters only) with one change:
+    change(dict) edits it in place; drop removes a top-level key."""
+    import json
+    model = {
+        "format": "porebed-phi-model", "format_version": 1, "name": "hand",
+        "setup": {"d_mean": 0.002, "porosity": 0.4},
+        "quantities": {
+            "porosity": {"unit": "1", "length_power": 0, "model": "M2",
+                         "params": [0.41, -0.01, 0.02],
+                         "covariance": [[1e-6, 0, 0], [0, 1e-6, 0], [0, 0, 1e-6]],
+                         "range": [0.0, 0.2]},
+            "S0_carman": {"unit": "1/m", "length_power": -1, "model": "M4",
+                          "params": [6.1, -0.07, 9.6], "range": [0.0, 0.2]}}}
+    if change is not None:
+        change(model)
+    if drop is not None:
+        del model[drop]
+    return json.dumps(model)
+
+
+def _phi_file(name, change=None, drop=None, text=None):
+    """A model file in the temporary folder (the hand-written one with a change, or text)."""
+    return _csv(name, _phi_json(change, drop) if text is None else text)
+
+
+def _set(path, value):
+    """change() for _phi_json: sets the key path (a tuple) to value."""
+    def change(model):
+        target = model
+        for key in path[:-1]:
+            target = target[key]
+        target[path[-1]] = value
+    return change
+
+
+def _fit_of(models):
+    return porebed.fit_models(_FX, _FY + 0.01 * np.sin(7 * _FX), models=models)
+
+
+def _cells(*args, **kwargs):
+    return _paper_a().closure_cells(*args, **kwargs)
+
+
+def _low_cells(d_mean, sigma, d=None, f=None, porosity=None, cell_flags=None, law=LE, flags=0):
+    return _with_phi(lambda h: capi.pb_phi_model_closure_cells(h, law, d_mean, sigma, flags, d, f,
+                                                               porosity, cell_flags))
+
+
+def _low_eval(capacity=porebed.PHI_COUNT, values="new", sd=None, value_flags=None, flags=0,
+              sigma=SIGMA):
+    values = np.zeros(porebed.PHI_COUNT) if isinstance(values, str) else values
+    return _with_phi(lambda h: capi.pb_phi_model_eval(h, D_MEAN, sigma, flags, capacity, values,
+                                                      sd, value_flags))
+
+
+def _not_contiguous(n, dtype=np.float64):
+    return np.zeros(2 * n, dtype=dtype)[::2]
+
+
+_SIGMAS3 = [0.1e-3, 0.2e-3, 0.3e-3]
+
+
+BAD_PHI_INPUTS = [
+    # the lists
+    ("phi_quantity_length_power unknown key", lambda: porebed.phi_quantity_length_power("nope"),
+     (ERR, INV, "quantity = 'nope'")),
+    ("phi_quantity_length_power index = count",
+     lambda: porebed.phi_quantity_length_power(porebed.PHI_COUNT), (ERR, OOR, "index = 29")),
+    ("phi_quantity_length_power index -1", lambda: porebed.phi_quantity_length_power(-1),
+     (ERR, OOR, "index = -1")),
+    ("phi_quantity_length_power beyond int32",
+     lambda: porebed.phi_quantity_length_power(2 ** 40), (ERR, OOR, "quantity")),
+    ("phi_quantity_length_power of a float", lambda: porebed.phi_quantity_length_power(1.5),
+     (TypeError, None, "quantity")),
+    ("phi_quantity_length_power of None", lambda: porebed.phi_quantity_length_power(None),
+     (TypeError, None, "quantity")),
+    ("phi_quantity_length_power key with NUL", lambda: porebed.phi_quantity_length_power("K\0"),
+     (ERR, INV, "quantity")),
+    ("phi_quantity_length_power empty key", lambda: porebed.phi_quantity_length_power(""),
+     (ERR, INV, "quantity")),
+    ("low-level phi_quantity_length_power(count)",
+     lambda: capi.pb_phi_quantity_length_power(porebed.PHI_COUNT), (STATUS, OOR, "index = 29")),
+    ("low-level phi_quantity_key(-1)", lambda: capi.pb_phi_quantity_key(-1), (VALUE, None, None)),
+    ("low-level phi_quantity_key(count)", lambda: capi.pb_phi_quantity_key(porebed.PHI_COUNT),
+     (VALUE, None, None)),
+    ("low-level phi_quantity_key beyond int32", lambda: capi.pb_phi_quantity_key(2 ** 40),
+     (OverflowError, None, "int32_t")),
+    ("low-level phi_quantity_unit(-1)", lambda: capi.pb_phi_quantity_unit(-1), (VALUE, None, None)),
+    ("low-level phi_quantity_unit(count)", lambda: capi.pb_phi_quantity_unit(porebed.PHI_COUNT),
+     (VALUE, None, None)),
+    ("low-level phi_setup_key(-1)", lambda: capi.pb_phi_setup_key(-1), (VALUE, None, None)),
+    ("low-level phi_setup_key(count)", lambda: capi.pb_phi_setup_key(porebed.PHI_SETUP_COUNT),
+     (VALUE, None, None)),
+    ("low-level phi_setup_unit(-1)", lambda: capi.pb_phi_setup_unit(-1), (VALUE, None, None)),
+    ("low-level phi_setup_unit(count)", lambda: capi.pb_phi_setup_unit(porebed.PHI_SETUP_COUNT),
+     (VALUE, None, None)),
+    ("low-level phi_model_builtin_name(-1)", lambda: capi.pb_phi_model_builtin_name(-1),
+     (VALUE, None, None)),
+    ("low-level phi_model_builtin_name(count)",
+     lambda: capi.pb_phi_model_builtin_name(capi.pb_phi_model_builtin_count()),
+     (VALUE, None, None)),
+    # constructors: built-ins
+    ("builtin paper-C", lambda: PM.builtin("paper-C"), (ERR, OOR, "name = 'paper-C'")),
+    ("builtin empty name", lambda: PM.builtin(""), (ERR, OOR, "name")),
+    ("builtin lower case", lambda: PM.builtin("paper-a"), (ERR, OOR, "paper-A")),
+    ("builtin name with NUL", lambda: PM.builtin("paper-A\0"), (ERR, INV, "name")),
+    ("builtin name None", lambda: PM.builtin(None), (TypeError, None, "name")),
+    ("builtin name an int", lambda: PM.builtin(0), (TypeError, None, "name")),
+    ("builtin NULL name, low level", lambda: capi.pb_phi_model_builtin(None),
+     (STATUS, NUL, "name")),
+    # constructors: create
+    ("create d_mean = 0", lambda: PM.create(0.0), (ERR, OOR, "d_mean")),
+    ("create d_mean < 0", lambda: PM.create(-6e-3), (ERR, OOR, "d_mean")),
+    ("create d_mean NaN", lambda: PM.create(NAN), (ERR, INV, "d_mean")),
+    ("create d_mean inf", lambda: PM.create(INF), (ERR, INV, "d_mean")),
+    ("create d_mean a str", lambda: PM.create("6e-3"), (TypeError, None, "d_mean")),
+    ("create d_mean None", lambda: PM.create(None), (TypeError, None, "d_mean")),
+    ("create d_mean NaN, low level", lambda: capi.pb_phi_model_create(NAN),
+     (STATUS, INV, "d_mean")),
+    # constructors: files
+    ("load missing file", lambda: PM.load(_NO_FOLDER + "/model.json"),
+     (ERR, IO, _NO_FOLDER + "/model.json")),
+    ("load a directory", lambda: PM.load(_BAD_FOLDER.name), (ERR, IO, _BAD_FOLDER.name)),
+    ("load a truncated file",
+     lambda: PM.load(_phi_file("cut.json", text=_phi_json()[:len(_phi_json()) // 2])),
+     (ERR, PARSE, "not valid JSON")),
+    ("load an empty file", lambda: PM.load(_phi_file("empty.json", text="")),
+     (ERR, PARSE, "empty.json")),
+    ("load binary junk", lambda: PM.load(_binary_file("junk.json")), (ERR, PARSE, "junk.json")),
+    ("load a bed CSV", lambda: PM.load(_csv("bed.json", "x,y,z,r\n1,2,3,0.1\n")),
+     (ERR, PARSE, "bed.json")),
+    ("load trailing content", lambda: PM.load(_phi_file("trail.json", text=_phi_json() + "x")),
+     (ERR, PARSE, "trail.json")),
+    ("load NaN parameter (not JSON)",
+     lambda: PM.load(_phi_file("nan.json", text=_phi_json().replace("0.41", "NaN"))),
+     (ERR, PARSE, "nan.json")),
+    ("load parameter 1e999",
+     lambda: PM.load(_phi_file("inf.json", text=_phi_json().replace("0.41", "1e999"))),
+     (ERR, PARSE, "inf.json")),
+    ("load another format", lambda: PM.load(_phi_file("other.json", _set(("format",), "other"))),
+     (ERR, PARSE, "not a porebed Phi model")),
+    ("load a newer format_version",
+     lambda: PM.load(_phi_file("v2.json", _set(("format_version",), 2))),
+     (ERR, UNSUPPORTED, "newer")),
+    ("load format_version 0", lambda: PM.load(_phi_file("v0.json", _set(("format_version",), 0))),
+     (ERR, PARSE, "format_version")),
+    ("load format_version a str",
+     lambda: PM.load(_phi_file("vs.json", _set(("format_version",), "1"))),
+     (ERR, PARSE, "format_version")),
+    ("load without format_version", lambda: PM.load(_phi_file("nov.json", drop="format_version")),
+     (ERR, PARSE, "format_version")),
+    ("load without setup", lambda: PM.load(_phi_file("nosetup.json", drop="setup")),
+     (ERR, PARSE, "\"setup\" is missing")),
+    ("load d_mean < 0", lambda: PM.load(_phi_file("dneg.json", _set(("setup", "d_mean"), -1))),
+     (ERR, PARSE, "d_mean")),
+    ("load setup porosity 1.5",
+     lambda: PM.load(_phi_file("phi15.json", _set(("setup", "porosity"), 1.5))),
+     (ERR, PARSE, "setup.porosity")),
+    ("load no quantity", lambda: PM.load(_phi_file("noq.json", _set(("quantities",), {}))),
+     (ERR, PARSE, "no quantity")),
+    ("load model M7",
+     lambda: PM.load(_phi_file("m7.json", _set(("quantities", "porosity", "model"), "M7"))),
+     (ERR, PARSE, "\"M7\" is not a model name")),
+    ("load params of the wrong count",
+     lambda: PM.load(_phi_file("p2.json", _set(("quantities", "porosity", "params"), [0.4, 0.1]))),
+     (ERR, PARSE, "array of 3 numbers")),
+    ("load a null parameter",
+     lambda: PM.load(_phi_file("pnull.json",
+                               _set(("quantities", "porosity", "params"), [0.4, None, 0.1]))),
+     (ERR, PARSE, "params[1]")),
+    ("load a wrong unit",
+     lambda: PM.load(_phi_file("unit.json", _set(("quantities", "porosity", "unit"), "m"))),
+     (ERR, PARSE, "unit")),
+    ("load an empty range",
+     lambda: PM.load(_phi_file("range.json",
+                               _set(("quantities", "porosity", "range"), [0.2, 0.1]))),
+     (ERR, PARSE, "empty")),
+    ("load a covariance not positive definite",
+     lambda: PM.load(_phi_file("cov.json", _set(("quantities", "porosity", "covariance"),
+                                                [[1, 2, 0], [2, 1, 0], [0, 0, 1]]))),
+     (ERR, PARSE, "not positive definite")),
+    ("load a covariance not symmetric",
+     lambda: PM.load(_phi_file("covsym.json", _set(("quantities", "porosity", "covariance"),
+                                                   [[1e-6, 1e-7, 0], [0, 1e-6, 0],
+                                                    [0, 0, 1e-6]]))),
+     (ERR, PARSE, "not symmetric")),
+    ("load path None", lambda: PM.load(None), (TypeError, None, "path")),
+    ("load path an int", lambda: PM.load(3), (TypeError, None, "path")),
+    ("load path with NUL", lambda: PM.load("model\0.json"), (ERR, INV, "path")),
+    ("load NULL path, low level", lambda: capi.pb_phi_model_load(None), (STATUS, NUL, "path")),
+    ("load path with NUL, low level", lambda: capi.pb_phi_model_load("model\0.json"),
+     (ValueError, None, "null")),
+    # a closed model: every property and method
+    ("format_version of a closed model", lambda: _closed_phi().format_version,
+     (ERR, NUL, "model")),
+    ("range of a closed model", lambda: _closed_phi().range, (ERR, NUL, "model")),
+    ("quantities of a closed model", lambda: _closed_phi().quantities, (ERR, NUL, "model")),
+    ("quantity() of a closed model", lambda: _closed_phi().quantity("tau"), (ERR, NUL, "model")),
+    ("params() of a closed model", lambda: _closed_phi().params("tau"), (ERR, NUL, "model")),
+    ("text() of a closed model", lambda: _closed_phi().text("name"), (ERR, NUL, "model")),
+    ("name of a closed model", lambda: _closed_phi().name, (ERR, NUL, "model")),
+    ("setup of a closed model", lambda: _closed_phi().setup, (ERR, NUL, "model")),
+    ("eval() of a closed model", lambda: _closed_phi().eval(D_MEAN, SIGMA), (ERR, NUL, "model")),
+    ("closure() of a closed model", lambda: _closed_phi().closure(LE, D_MEAN, SIGMA, **_KW),
+     (ERR, NUL, "model")),
+    ("closure_cells() of a closed model",
+     lambda: _closed_phi().closure_cells(LE, D_MEAN, _SIGMAS3), (ERR, NUL, "model")),
+    ("set_text() of a closed model", lambda: _closed_phi().set_text("name", "x"),
+     (ERR, NUL, "model")),
+    ("set_setup() of a closed model", lambda: _closed_phi().set_setup("seeds", 3),
+     (ERR, NUL, "model")),
+    ("add_fit() of a closed model", lambda: _closed_phi().add_fit("K", _quadratic_fit()),
+     (ERR, NUL, "model")),
+    ("add_function() of a closed model",
+     lambda: _closed_phi().add_function("tau", 1, [1.2, 0.01], x_min=0, x_max=1),
+     (ERR, NUL, "model")),
+    ("write() of a closed model",
+     lambda: _unwritten("closed.json", lambda path: _closed_phi().write(path)),
+     (ERR, NUL, "model")),
+    ("a closed model says so", lambda: _closed_phi().eval(D_MEAN, SIGMA),
+     (ERR, NUL, "was closed")),
+    # quantities
+    ("quantity() of an unknown key", lambda: _paper_a().quantity("nope"),
+     (ERR, INV, "quantity = 'nope'")),
+    ("quantity() index = count", lambda: _paper_a().quantity(porebed.PHI_COUNT),
+     (ERR, OOR, "quantity = 29")),
+    ("quantity() index -1", lambda: _paper_a().quantity(-1), (ERR, OOR, "quantity = -1")),
+    ("quantity() beyond int32", lambda: _paper_a().quantity(-2 ** 40), (ERR, OOR, "quantity")),
+    ("quantity() of a float", lambda: _paper_a().quantity(8.0), (TypeError, None, "quantity")),
+    ("quantity() of None", lambda: _paper_a().quantity(None), (TypeError, None, "quantity")),
+    ("quantity() key with NUL", lambda: _paper_a().quantity("tau\0x"), (ERR, INV, "quantity")),
+    ("quantity() key of another case", lambda: _paper_a().quantity("s0_carman"),
+     (ERR, INV, "quantity")),
+    ("low-level quantity(count)",
+     lambda: _with_phi(lambda h: capi.pb_phi_model_quantity(h, porebed.PHI_COUNT)),
+     (STATUS, OOR, "quantity")),
+    ("low-level quantity(NULL)", lambda: capi.pb_phi_model_quantity(None, 0),
+     (STATUS, NUL, "model")),
+    ("params() of a quantity the model does not hold", lambda: _paper_a().params("K"),
+     (ERR, OOR, "no function")),
+    ("params() index = count", lambda: _paper_a().params(porebed.PHI_COUNT),
+     (ERR, OOR, "quantity")),
+    ("params() unknown key", lambda: _paper_a().params("S0"), (ERR, INV, "quantity")),
+    ("params() of a list", lambda: _paper_a().params(["tau"]), (TypeError, None, "quantity")),
+    ("too-small params buffer, low level",
+     lambda: _with_phi(lambda h: capi.pb_phi_model_params(h, porebed.PHI_TAU, np.zeros(2), None)),
+     (STATUS, SMALL, "capacity")),
+    ("too-small covariance buffer, low level",
+     lambda: _with_phi(lambda h: capi.pb_phi_model_params(h, porebed.PHI_TAU, np.zeros(3),
+                                                          np.zeros(8))),
+     (STATUS, SMALL, "covariance_capacity")),
+    ("read-only covariance buffer, low level",
+     lambda: _with_phi(lambda h: capi.pb_phi_model_params(h, porebed.PHI_TAU, np.zeros(3),
+                                                          _read_only_array(9))),
+     (ValueError, None, "read-only")),
+    ("float32 params buffer, low level",
+     lambda: _with_phi(lambda h: capi.pb_phi_model_params(h, porebed.PHI_TAU,
+                                                          np.zeros(3, np.float32), None)),
+     (TypeError, None, "double")),
+    ("params of NULL, low level",
+     lambda: capi.pb_phi_model_params(None, porebed.PHI_TAU, np.zeros(3), None),
+     (STATUS, NUL, "model")),
+    # text fields and the setup
+    ("text() field 10", lambda: _paper_a().text(10), (ERR, OOR, "field = 10")),
+    ("text() field -1", lambda: _paper_a().text(-1), (ERR, OOR, "field = -1")),
+    ("text() field beyond int32", lambda: _paper_a().text(2 ** 31), (ERR, OOR, "field")),
+    ("text() unknown field name", lambda: _paper_a().text("title"), (ERR, INV, "field = 'title'")),
+    ("text() field None", lambda: _paper_a().text(None), (TypeError, None, "field")),
+    ("text() field a float", lambda: _paper_a().text(0.0), (TypeError, None, "field")),
+    ("text() field name with NUL", lambda: _paper_a().text("name\0"), (ERR, INV, "field")),
+    ("low-level text(NULL)", lambda: capi.pb_phi_model_text(None, 0), ("None", None, "model")),
+    ("low-level text field 10", lambda: _with_phi(lambda h: capi.pb_phi_model_text(h, 10)),
+     ("None", None, "field")),
+    ("low-level info(NULL)", lambda: capi.pb_phi_model_info(None), (STATUS, NUL, "model")),
+    ("too-small setup buffer, low level",
+     lambda: _with_phi(lambda h: capi.pb_phi_model_get_setup(
+         h, np.zeros(porebed.PHI_SETUP_COUNT - 1))), (STATUS, SMALL, "capacity")),
+    ("read-only setup buffer, low level",
+     lambda: _with_phi(lambda h: capi.pb_phi_model_get_setup(h, _read_only_array(7))),
+     (ValueError, None, "read-only")),
+    ("low-level get_setup(NULL)", lambda: capi.pb_phi_model_get_setup(None, np.zeros(7)),
+     (STATUS, NUL, "model")),
+    # eval
+    ("eval d_mean = 0", lambda: _paper_a().eval(0.0, SIGMA), (ERR, OOR, "d_mean")),
+    ("eval d_mean < 0", lambda: _paper_a().eval(-D_MEAN, SIGMA), (ERR, OOR, "d_mean")),
+    ("eval d_mean NaN", lambda: _paper_a().eval(NAN, SIGMA), (ERR, INV, "d_mean")),
+    ("eval d_mean inf", lambda: _paper_a().eval(INF, SIGMA), (ERR, INV, "d_mean")),
+    ("eval sigma < 0", lambda: _paper_a().eval(D_MEAN, -1e-4), (ERR, OOR, "sigma")),
+    ("eval sigma NaN", lambda: _paper_a().eval(D_MEAN, NAN), (ERR, INV, "sigma")),
+    ("eval sigma -inf", lambda: _paper_a().eval(D_MEAN, -INF), (ERR, INV, "sigma")),
+    ("eval sigma outside the fitted range", lambda: _paper_a().eval(D_MEAN, 1.5e-3),
+     (ERR, OOR, "PB_PHI_EXTRAPOLATE")),
+    ("eval sigma outside, extrapolated, still NaN",
+     lambda: _paper_a().eval(D_MEAN, NAN, extrapolate=True), (ERR, INV, "sigma")),
+    ("eval d_mean a str", lambda: _paper_a().eval("6e-3", SIGMA), (TypeError, None, "d_mean")),
+    ("eval sigma None", lambda: _paper_a().eval(D_MEAN, None), (TypeError, None, "sigma")),
+    ("eval flags 2, low level", lambda: _low_eval(flags=2), (STATUS, OOR, "flags")),
+    ("eval capacity 28, low level", lambda: _low_eval(capacity=porebed.PHI_COUNT - 1,
+                                                      values=np.zeros(porebed.PHI_COUNT)),
+     (STATUS, SMALL, "capacity")),
+    ("eval capacity -1, low level", lambda: _low_eval(capacity=-1), (STATUS, SMALL, "capacity")),
+    ("eval NULL values, low level", lambda: _low_eval(values=None), (STATUS, NUL, "values")),
+    ("eval values shorter than capacity, low level",
+     lambda: _low_eval(values=np.zeros(porebed.PHI_COUNT - 1)), (ValueError, None, "values")),
+    ("eval sd shorter than capacity, low level", lambda: _low_eval(sd=np.zeros(3)),
+     (ValueError, None, "sd")),
+    ("eval int64 value_flags, low level",
+     lambda: _low_eval(value_flags=np.zeros(porebed.PHI_COUNT, np.int64)),
+     (TypeError, None, "value_flags")),
+    ("eval float64 value_flags, low level",
+     lambda: _low_eval(value_flags=np.zeros(porebed.PHI_COUNT)), (TypeError, None, "int32")),
+    ("eval values a list, low level", lambda: _low_eval(values=[0.0] * 29),
+     (TypeError, None, "values")),
+    ("eval read-only values, low level", lambda: _low_eval(values=_read_only_array(29)),
+     (ValueError, None, "read-only")),
+    ("eval values not contiguous, low level", lambda: _low_eval(values=_not_contiguous(29)),
+     (ValueError, None, "contiguous")),
+    ("eval 2-D sd, low level", lambda: _low_eval(sd=np.zeros((29, 1))), (ValueError, None, "1-D")),
+    ("eval NULL model, low level",
+     lambda: capi.pb_phi_model_eval(None, D_MEAN, SIGMA, 0, 29, np.zeros(29), None, None),
+     (STATUS, NUL, "model")),
+    # closure
+    ("closure law 8", lambda: _paper_a().closure(8, D_MEAN, SIGMA, **_KW), (ERR, OOR, "law = 8")),
+    ("closure law -1", lambda: _paper_a().closure(-1, D_MEAN, SIGMA, **_KW), (ERR, OOR, "law")),
+    ("closure law beyond int32", lambda: _paper_a().closure(2 ** 32, D_MEAN, SIGMA, **_KW),
+     (ERR, OOR, "law")),
+    ("closure law a str", lambda: _paper_a().closure("ergun", D_MEAN, SIGMA, **_KW),
+     (TypeError, None, "law")),
+    ("closure network law without K",
+     lambda: _paper_a().closure(porebed.LAW_NETWORK_ERGUN, D_MEAN, SIGMA, **_KW),
+     (ERR, UNSUPPORTED, "no function for K")),
+    ("closure paper-B without porosity",
+     lambda: PM.builtin("paper-B").closure(LE, D_MEAN, SIGMA, **_KW),
+     (ERR, UNSUPPORTED, "porosity")),
+    ("closure built model without porosity",
+     lambda: _built_phi().closure(LE, D_MEAN, SIGMA, **_KW), (ERR, UNSUPPORTED, "porosity")),
+    ("closure d_mean = 0", lambda: _paper_a().closure(LE, 0.0, SIGMA, **_KW),
+     (ERR, OOR, "d_mean")),
+    ("closure d_mean NaN", lambda: _paper_a().closure(LE, NAN, SIGMA, **_KW),
+     (ERR, INV, "d_mean")),
+    ("closure sigma < 0", lambda: _paper_a().closure(LE, D_MEAN, -SIGMA, **_KW),
+     (ERR, OOR, "sigma")),
+    ("closure sigma inf", lambda: _paper_a().closure(LE, D_MEAN, INF, **_KW),
+     (ERR, INV, "sigma")),
+    ("closure sigma outside the fitted range",
+     lambda: _paper_a().closure(LE, D_MEAN, 2e-3, **_KW), (ERR, OOR, "PB_PHI_EXTRAPOLATE")),
+    ("closure extrapolated out of the law's domain",
+     lambda: _paper_a().closure(LE, D_MEAN, 30e-3, extrapolate=True, **_KW),
+     (ERR, OOR, "porosity")),
+    ("closure mu = 0", lambda: _paper_a().closure(LE, D_MEAN, SIGMA, mu=0.0, rho=998.0,
+                                                  velocity=0.01), (ERR, OOR, "mu")),
+    ("closure mu NaN", lambda: _paper_a().closure(LE, D_MEAN, SIGMA, mu=NAN, rho=998.0,
+                                                  velocity=0.01), (ERR, INV, "mu")),
+    ("closure rho < 0", lambda: _paper_a().closure(LE, D_MEAN, SIGMA, mu=1e-3, rho=-1.0,
+                                                   velocity=0.01), (ERR, OOR, "rho")),
+    ("closure rho inf", lambda: _paper_a().closure(LE, D_MEAN, SIGMA, mu=1e-3, rho=INF,
+                                                   velocity=0.01), (ERR, INV, "rho")),
+    ("closure velocity NaN", lambda: _paper_a().closure(LE, D_MEAN, SIGMA, mu=1e-3, rho=998.0,
+                                                        velocity=NAN), (ERR, INV, "velocity")),
+    ("closure mu a str", lambda: _paper_a().closure(LE, D_MEAN, SIGMA, mu="1e-3", rho=998.0,
+                                                    velocity=0.01), (TypeError, None, "mu")),
+    ("closure without velocity", lambda: _paper_a().closure(LE, D_MEAN, SIGMA, mu=1e-3, rho=998.0),
+     (TypeError, None, "velocity")),
+    ("too-small closure buffer, low level",
+     lambda: _with_phi(lambda h: capi.pb_phi_model_closure(h, LE, D_MEAN, SIGMA, 0, 1e-3, 998.0,
+                                                           0.01, np.zeros(3))),
+     (STATUS, SMALL, "capacity")),
+    ("closure flags 3, low level",
+     lambda: _with_phi(lambda h: capi.pb_phi_model_closure(h, LE, D_MEAN, SIGMA, 3, 1e-3, 998.0,
+                                                           0.01, np.zeros(11))),
+     (STATUS, OOR, "flags")),
+    ("closure NULL model, low level",
+     lambda: capi.pb_phi_model_closure(None, LE, D_MEAN, SIGMA, 0, 1e-3, 998.0, 0.01,
+                                       np.zeros(11)), (STATUS, NUL, "model")),
+    # closure_cells
+    ("closure_cells law 8", lambda: _cells(8, D_MEAN, _SIGMAS3), (ERR, OOR, "law")),
+    ("closure_cells law a float", lambda: _cells(0.0, D_MEAN, _SIGMAS3), (TypeError, None, "law")),
+    ("closure_cells network law without K",
+     lambda: _cells(porebed.LAW_NETWORK_MACDONALD_SMOOTH, D_MEAN, _SIGMAS3),
+     (ERR, UNSUPPORTED, "no function for K")),
+    ("closure_cells paper-B", lambda: PM.builtin("paper-B").closure_cells(LE, D_MEAN, _SIGMAS3),
+     (ERR, UNSUPPORTED, "porosity")),
+    ("closure_cells NaN d_mean", lambda: _cells(LE, [D_MEAN, NAN, D_MEAN], _SIGMAS3),
+     (ERR, INV, "d_mean[1]")),
+    ("closure_cells d_mean = 0", lambda: _cells(LE, [D_MEAN, D_MEAN, 0.0], _SIGMAS3),
+     (ERR, OOR, "d_mean[2]")),
+    ("closure_cells negative sigma", lambda: _cells(LE, D_MEAN, [-1e-4, 0.0]),
+     (ERR, OOR, "sigma[0]")),
+    ("closure_cells inf sigma", lambda: _cells(LE, D_MEAN, [0.1e-3, INF]),
+     (ERR, INV, "sigma[1]")),
+    ("closure_cells sigma 0 (below paper-A's range)", lambda: _cells(LE, D_MEAN, [0.1e-3, 0.0]),
+     (ERR, OOR, "cell 1")),
+    ("closure_cells sigma outside the fitted range",
+     lambda: _cells(LE, D_MEAN, [0.1e-3, 3e-3, 0.2e-3]), (ERR, OOR, "cell 1")),
+    ("closure_cells extrapolated out of the law's domain",
+     lambda: _cells(LE, D_MEAN, [0.1e-3, 30e-3, 0.2e-3], extrapolate=True),
+     (ERR, OOR, "cell 1")),
+    ("closure_cells shapes that do not broadcast", lambda: _cells(LE, [D_MEAN] * 2, _SIGMAS3),
+     (ERR, INV, "broadcast")),
+    ("closure_cells d_mean of strings", lambda: _cells(LE, ["6e-3", "x"], [0.0, 0.0]),
+     (TypeError, None, "d_mean")),
+    ("closure_cells sigma a dict", lambda: _cells(LE, D_MEAN, {}), (TypeError, None, "sigma")),
+    ("closure_cells sigma None (numpy's nan)", lambda: _cells(LE, D_MEAN, None),
+     (ERR, INV, "sigma[0]")),
+    ("low-level closure_cells mismatched lengths", lambda: _low_cells([D_MEAN] * 2, _SIGMAS3,
+                                                                     d=np.zeros(2)),
+     (ValueError, None, "same length")),
+    ("low-level closure_cells no output", lambda: _low_cells([D_MEAN] * 3, _SIGMAS3),
+     (STATUS, NUL, "all NULL")),
+    ("low-level closure_cells short d", lambda: _low_cells([D_MEAN] * 3, _SIGMAS3, d=np.zeros(2)),
+     (ValueError, None, "d has 2 values")),
+    ("low-level closure_cells long porosity",
+     lambda: _low_cells([D_MEAN] * 3, _SIGMAS3, porosity=np.zeros(4)),
+     (ValueError, None, "porosity has 4 values")),
+    ("low-level closure_cells float32 f",
+     lambda: _low_cells([D_MEAN] * 3, _SIGMAS3, f=np.zeros(3, np.float32)),
+     (TypeError, None, "f must be a numpy float64")),
+    ("low-level closure_cells int64 cell_flags",
+     lambda: _low_cells([D_MEAN] * 3, _SIGMAS3, cell_flags=np.zeros(3, np.int64)),
+     (TypeError, None, "cell_flags")),
+    ("low-level closure_cells read-only d",
+     lambda: _low_cells([D_MEAN] * 3, _SIGMAS3, d=_read_only_array(3)),
+     (ValueError, None, "read-only")),
+    ("low-level closure_cells d not contiguous",
+     lambda: _low_cells([D_MEAN] * 3, _SIGMAS3, d=_not_contiguous(3)),
+     (ValueError, None, "contiguous")),
+    ("low-level closure_cells d a list", lambda: _low_cells([D_MEAN] * 3, _SIGMAS3, d=[0.0] * 3),
+     (TypeError, None, "d must be a numpy")),
+    ("low-level closure_cells 2-D d_mean",
+     lambda: _low_cells(np.full((3, 1), D_MEAN), _SIGMAS3, d=np.zeros(3)),
+     (TypeError, None, "1 dimensions")),
+    ("low-level closure_cells flags 2",
+     lambda: _low_cells([D_MEAN] * 3, _SIGMAS3, d=np.zeros(3), flags=2), (STATUS, OOR, "flags")),
+    ("low-level closure_cells law 8",
+     lambda: _low_cells([D_MEAN] * 3, _SIGMAS3, d=np.zeros(3), law=8), (STATUS, OOR, "law")),
+    ("low-level closure_cells NULL model",
+     lambda: capi.pb_phi_model_closure_cells(None, LE, [D_MEAN], [SIGMA], 0, np.zeros(1), None,
+                                             None, None), (STATUS, NUL, "model")),
+    # the builder: text and setup
+    ("set_text origin", lambda: _built_phi().set_text("origin", "x"), (ERR, OOR, "field")),
+    ("set_text field 10", lambda: _built_phi().set_text(10, "x"), (ERR, OOR, "field = 10")),
+    ("set_text unknown field name", lambda: _built_phi().set_text("title", "x"),
+     (ERR, INV, "field")),
+    ("set_text field None", lambda: _built_phi().set_text(None, "x"), (TypeError, None, "field")),
+    ("set_text value None", lambda: _built_phi().set_text("name", None),
+     (TypeError, None, "value")),
+    ("set_text value bytes", lambda: _built_phi().set_text("name", b"x"),
+     (TypeError, None, "value")),
+    ("set_text value with NUL", lambda: _built_phi().set_text("name", "a\0b"),
+     (ERR, INV, "value")),
+    ("set_text value with a newline", lambda: _built_phi().set_text("description", "a\nb"),
+     (ERR, INV, "control character")),
+    ("set_text value of 4097 bytes", lambda: _built_phi().set_text("name", "x" * 4097),
+     (ERR, OOR, "4096")),
+    ("set_text value of 2049 two-byte characters", lambda: _built_phi().set_text("name",
+                                                                                  "\u00e9" * 2049),
+     (ERR, OOR, "4098 bytes")),
+    ("set_text sha256 not hexadecimal", lambda: _built_phi().set_text("source_sha256", "g" * 64),
+     (ERR, INV, "SHA-256")),
+    ("set_text sha256 too short", lambda: _built_phi().set_text("source_sha256", "abc"),
+     (ERR, INV, "SHA-256")),
+    ("set_text NULL value, low level",
+     lambda: _with_new_phi(lambda h: capi.pb_phi_model_set_text(h, 0, None)),
+     (STATUS, NUL, "value")),
+    ("set_text NULL model, low level", lambda: capi.pb_phi_model_set_text(None, 0, "x"),
+     (STATUS, NUL, "model")),
+    ("set_setup d_mean", lambda: _built_phi().set_setup("d_mean", 1e-3),
+     (ERR, OOR, "PB_PHI_SETUP_D_MEAN")),
+    ("set_setup index 7", lambda: _built_phi().set_setup(7, 1.0), (ERR, OOR, "index = 7")),
+    ("set_setup index -1", lambda: _built_phi().set_setup(-1, 1.0), (ERR, OOR, "index = -1")),
+    ("set_setup unknown key", lambda: _built_phi().set_setup("sigma", 1.0),
+     (ERR, INV, "index = 'sigma'")),
+    ("set_setup key None", lambda: _built_phi().set_setup(None, 1.0), (TypeError, None, "index")),
+    ("set_setup value a str", lambda: _built_phi().set_setup("seeds", "3"),
+     (TypeError, None, "value")),
+    ("set_setup porosity 1.5", lambda: _built_phi().set_setup("porosity", 1.5),
+     (ERR, OOR, "value")),
+    ("set_setup porosity 0", lambda: _built_phi().set_setup("porosity", 0.0), (ERR, OOR, "value")),
+    ("set_setup expansion_factor inf", lambda: _built_phi().set_setup("expansion_factor", INF),
+     (ERR, INV, "value")),
+    ("set_setup seeds 2.5", lambda: _built_phi().set_setup("seeds", 2.5),
+     (ERR, OOR, "whole number")),
+    ("set_setup n_particles 0", lambda: _built_phi().set_setup("n_particles", 0),
+     (ERR, OOR, "value = 0")),
+    ("set_setup beds 1e16", lambda: _built_phi().set_setup(porebed.PHI_SETUP_BEDS, 1e16),
+     (ERR, OOR, "1..1e15")),
+    ("set_setup NULL model, low level", lambda: capi.pb_phi_model_set_setup(None, 1, 0.4),
+     (STATUS, NUL, "model")),
+    # the builder: functions
+    ("add_fit fit None", lambda: _built_phi().add_fit("porosity", None), (ERR, NUL, "fit")),
+    ("add_fit fit not a Fit", lambda: _built_phi().add_fit("porosity", "fit"),
+     (TypeError, None, "fit")),
+    ("add_fit a closed fit", lambda: _built_phi().add_fit("porosity", _closed_fit()),
+     (ERR, NUL, "was closed")),
+    ("add_fit model 7", lambda: _built_phi().add_fit("porosity", _quadratic_fit(), model=7),
+     (ERR, OOR, "fit_model = 7")),
+    ("add_fit model -1", lambda: _built_phi().add_fit("porosity", _quadratic_fit(), model=-1),
+     (ERR, OOR, "fit_model = -1")),
+    ("add_fit model a str", lambda: _built_phi().add_fit("porosity", _quadratic_fit(), "M2"),
+     (TypeError, None, "model")),
+    ("add_fit a model not fitted", lambda: _built_phi().add_fit("porosity", _fit_of((2,)), model=1),
+     (ERR, OOR, "not fitted")),
+    ("add_fit x_unit = 0", lambda: _built_phi().add_fit("porosity", _quadratic_fit(), x_unit=0.0),
+     (ERR, OOR, "x_unit")),
+    ("add_fit x_unit < 0", lambda: _built_phi().add_fit("porosity", _quadratic_fit(), x_unit=-1e-3),
+     (ERR, OOR, "x_unit")),
+    ("add_fit x_unit NaN", lambda: _built_phi().add_fit("porosity", _quadratic_fit(), x_unit=NAN),
+     (ERR, INV, "x_unit")),
+    ("add_fit x_unit overflowing the scales",
+     lambda: _built_phi().add_fit("K", _fit_of((1,)), x_unit=1e308),
+     (ERR, "PB_ERR_NUMERICAL", "overflow")),
+    ("add_fit unknown quantity", lambda: _built_phi().add_fit("Porosity", _quadratic_fit()),
+     (ERR, INV, "quantity")),
+    ("add_fit quantity = count", lambda: _built_phi().add_fit(porebed.PHI_COUNT, _quadratic_fit()),
+     (ERR, OOR, "quantity")),
+    ("add_fit NULL fit, low level",
+     lambda: _with_new_phi(lambda h: capi.pb_phi_model_add_fit(h, 0, None, 0, 1e-3)),
+     (STATUS, NUL, "fit")),
+    ("add_fit NULL model, low level",
+     lambda: _with_fit(lambda f: capi.pb_phi_model_add_fit(None, 0, f, 0, 1e-3)),
+     (STATUS, NUL, "model")),
+    ("add_function model 7",
+     lambda: _built_phi().add_function("tau", 7, [1, 2], x_min=0, x_max=1),
+     (ERR, OOR, "fit_model = 7")),
+    ("add_function model 0 (MODEL_BEST is for fits)",
+     lambda: _built_phi().add_function("tau", 0, [1, 2], x_min=0, x_max=1),
+     (ERR, OOR, "fit_model = 0")),
+    ("add_function model a str",
+     lambda: _built_phi().add_function("tau", "M1", [1, 2], x_min=0, x_max=1),
+     (TypeError, None, "model")),
+    ("add_function n_params of another model",
+     lambda: _built_phi().add_function("tau", 4, [1, 2], x_min=0, x_max=1),
+     (ERR, OOR, "n_params")),
+    ("add_function no params",
+     lambda: _built_phi().add_function("tau", 1, [], x_min=0, x_max=1), (ERR, OOR, "n_params")),
+    ("add_function NaN parameter",
+     lambda: _built_phi().add_function("tau", 1, [1.2, NAN], x_min=0, x_max=1),
+     (ERR, INV, "params[1]")),
+    ("add_function infinite parameter",
+     lambda: _built_phi().add_function("tau", 1, [INF, 0.1], x_min=0, x_max=1),
+     (ERR, INV, "params[0]")),
+    ("add_function M4 with p3 = 0",
+     lambda: _built_phi().add_function("tau", 4, [1.2, 0.1, 0.0], x_min=0, x_max=1),
+     (ERR, INV, "params[2]")),
+    ("add_function 2-D params",
+     lambda: _built_phi().add_function("tau", 1, [[1.2, 0.1]], x_min=0, x_max=1),
+     (ERR, INV, "params")),
+    ("add_function params of strings",
+     lambda: _built_phi().add_function("tau", 1, ["a", "b"], x_min=0, x_max=1),
+     (ValueError, None, "convert")),
+    ("add_function covariance not positive definite",
+     lambda: _built_phi().add_function("tau", 1, [1.2, 0.1], [[1, 2], [2, 1]], x_min=0, x_max=1),
+     (ERR, INV, "positive definite")),
+    ("add_function covariance not symmetric",
+     lambda: _built_phi().add_function("tau", 1, [1.2, 0.1], [[1, 0.5], [0, 1]], x_min=0,
+                                       x_max=1), (ERR, INV, "not symmetric")),
+    ("add_function covariance with NaN",
+     lambda: _built_phi().add_function("tau", 1, [1.2, 0.1], [[1, 0], [0, NAN]], x_min=0,
+                                       x_max=1), (ERR, INV, "covariance[1][1]")),
+    ("add_function covariance of the wrong shape",
+     lambda: _built_phi().add_function("tau", 1, [1.2, 0.1], np.eye(3), x_min=0, x_max=1),
+     (ERR, INV, "covariance")),
+    ("add_function covariance flat",
+     lambda: _built_phi().add_function("tau", 1, [1.2, 0.1], [1, 0, 0, 1], x_min=0, x_max=1),
+     (ERR, INV, "k x k")),
+    ("add_function x_min > x_max",
+     lambda: _built_phi().add_function("tau", 1, [1.2, 0.1], x_min=1, x_max=0),
+     (ERR, OOR, "x_min = 1")),
+    ("add_function x_min NaN",
+     lambda: _built_phi().add_function("tau", 1, [1.2, 0.1], x_min=NAN, x_max=1),
+     (ERR, INV, "x_min")),
+    ("add_function x_max inf",
+     lambda: _built_phi().add_function("tau", 1, [1.2, 0.1], x_min=0, x_max=INF),
+     (ERR, INV, "x_max")),
+    ("add_function M6 from x = 0",
+     lambda: _built_phi().add_function("tau", 6, [1.2, 0.1], x_min=0, x_max=1),
+     (ERR, OOR, "x > 0")),
+    ("add_function x_unit = 0",
+     lambda: _built_phi().add_function("tau", 1, [1.2, 0.1], x_min=0, x_max=1, x_unit=0.0),
+     (ERR, OOR, "x_unit")),
+    ("add_function n_points < 0",
+     lambda: _built_phi().add_function("tau", 1, [1.2, 0.1], x_min=0, x_max=1, n_points=-1),
+     (ERR, OOR, "n_points")),
+    ("add_function n_points a float",
+     lambda: _built_phi().add_function("tau", 1, [1.2, 0.1], x_min=0, x_max=1, n_points=2.0),
+     (TypeError, None, "n_points")),
+    ("add_function n_points beyond int64",
+     lambda: _built_phi().add_function("tau", 1, [1.2, 0.1], x_min=0, x_max=1, n_points=2 ** 63),
+     (ERR, OOR, "n_points")),
+    ("add_function without x_max",
+     lambda: _built_phi().add_function("tau", 1, [1.2, 0.1], x_min=0),
+     (TypeError, None, "x_max")),
+    ("add_function unknown quantity",
+     lambda: _built_phi().add_function("tortuosity", 1, [1.2, 0.1], x_min=0, x_max=1),
+     (ERR, INV, "quantity")),
+    ("add_function quantity -1",
+     lambda: _built_phi().add_function(-1, 1, [1.2, 0.1], x_min=0, x_max=1),
+     (ERR, OOR, "quantity")),
+    ("add_function covariance of 3 values, low level",
+     lambda: _with_new_phi(lambda h: capi.pb_phi_model_add_function(
+         h, porebed.PHI_TAU, 1, [1.2, 0.1], [1.0, 0.0, 1.0], 1e-3, 0.0, 1.0, 0)),
+     (ValueError, None, "covariance has 3 values")),
+    ("add_function 2-D params, low level",
+     lambda: _with_new_phi(lambda h: capi.pb_phi_model_add_function(
+         h, porebed.PHI_TAU, 1, [[1.2, 0.1]], None, 1e-3, 0.0, 1.0, 0)),
+     (TypeError, None, "1 dimensions")),
+    ("add_function NULL model, low level",
+     lambda: capi.pb_phi_model_add_function(None, porebed.PHI_TAU, 1, [1.2, 0.1], None, 1e-3,
+                                            0.0, 1.0, 0), (STATUS, NUL, "model")),
+    # writing
+    ("write a model without functions",
+     lambda: _unwritten("nothing.json", lambda path: PM.create(D_MEAN).write(path)),
+     (ERR, OOR, "no function")),
+    ("write into a missing folder", lambda: _built_phi().write(_NO_FOLDER + "/model.json"),
+     (ERR, IO, _NO_FOLDER + "/model.json")),
+    ("write into a directory", lambda: _built_phi().write(_BAD_FOLDER.name),
+     (ERR, IO, _BAD_FOLDER.name)),
+    ("write empty path", lambda: _built_phi().write(""), (ERR, INV, "path")),
+    ("write path None", lambda: _built_phi().write(None), (TypeError, None, "path")),
+    ("write path with NUL", lambda: _built_phi().write("model\0.json"), (ERR, INV, "path")),
+    ("write NULL path, low level",
+     lambda: _with_phi(lambda h: capi.pb_phi_model_write(h, None)), (STATUS, NUL, "path")),
+    ("write NULL model, low level",
+     lambda: _unwritten("null.json", lambda path: capi.pb_phi_model_write(None, path)),
+     (STATUS, NUL, "model")),
+    # Fit.covariance (pb_fit_covariance)
+    ("fit covariance of model 7", lambda: _quadratic_fit().covariance(7), (ERR, OOR, "model")),
+    ("fit covariance of model -1", lambda: _quadratic_fit().covariance(-1), (ERR, OOR, "model")),
+    ("fit covariance model beyond int32", lambda: _quadratic_fit().covariance(2 ** 40),
+     (ERR, OOR, "model")),
+    ("fit covariance model a str", lambda: _quadratic_fit().covariance("2"),
+     (TypeError, None, "model")),
+    ("fit covariance of a model not requested", lambda: _quadratic_fit().covariance(3),
+     (ERR, OOR, "not fitted")),
+    ("covariance of a closed fit", lambda: _closed_fit().covariance(), (ERR, NUL, "fit")),
+    ("low-level fit_covariance(None)", lambda: capi.pb_fit_covariance(None, 2, np.zeros(9)),
+     (STATUS, NUL, "fit")),
+    ("too-small buffer for pb_fit_covariance",
+     lambda: _with_fit(lambda h: capi.pb_fit_covariance(h, 2, np.zeros(8))),
+     (STATUS, SMALL, "capacity")),
+    ("read-only buffer for pb_fit_covariance",
+     lambda: _with_fit(lambda h: capi.pb_fit_covariance(h, 2, _read_only_array(9))),
+     (ValueError, None, "read-only")),
+    ("int32 buffer for pb_fit_covariance",
+     lambda: _with_fit(lambda h: capi.pb_fit_covariance(h, 2, np.zeros(9, np.int32))),
+     (TypeError, None, "double")),
+]
+
+
 # The memory limit (pb_set_memory_limit): values out of range, and requests above the limit that
 # are refused before anything is allocated. Rows that lower the limit restore the default after
 # the call, whatever happens (the survivors check after every row that it is back).
@@ -3732,6 +4957,10 @@ def _dead_ptm_result():
 
 def _dead_pore_result():
     return _with_pore_result(lambda r, n, m: r)  # destroyed when _with_pore_result returns
+
+
+def _dead_phi_model():
+    return _dead(capi.pb_phi_model_builtin("paper-A"), capi.pb_phi_model_destroy)
 
 
 def _unwritten(name, call):
@@ -3912,6 +5141,54 @@ DESTROYED_INPUTS = [
      (STATUS, INVALID_HANDLE, _live("result"))),
     ("destroyed pore result: destroyed again",
      lambda: capi.pb_pore_result_destroy(_dead_pore_result()), (VALUE, None, None)),
+    # pb_phi_model
+    ("destroyed Phi model: info", lambda: capi.pb_phi_model_info(_dead_phi_model()),
+     (STATUS, INVALID_HANDLE, _live("model"))),
+    ("destroyed Phi model: text", lambda: capi.pb_phi_model_text(_dead_phi_model(), 0),
+     ("None", None, _live("model"))),
+    ("destroyed Phi model: get_setup",
+     lambda: capi.pb_phi_model_get_setup(_dead_phi_model(), np.zeros(porebed.PHI_SETUP_COUNT)),
+     (STATUS, INVALID_HANDLE, _live("model"))),
+    ("destroyed Phi model: quantity", lambda: capi.pb_phi_model_quantity(_dead_phi_model(), 0),
+     (STATUS, INVALID_HANDLE, _live("model"))),
+    ("destroyed Phi model: params",
+     lambda: capi.pb_phi_model_params(_dead_phi_model(), 0, np.zeros(3), np.zeros(9)),
+     (STATUS, INVALID_HANDLE, _live("model"))),
+    ("destroyed Phi model: eval",
+     lambda: capi.pb_phi_model_eval(_dead_phi_model(), D_MEAN, SIGMA, 0, porebed.PHI_COUNT,
+                                    np.zeros(porebed.PHI_COUNT), None, None),
+     (STATUS, INVALID_HANDLE, _live("model"))),
+    ("destroyed Phi model: closure",
+     lambda: capi.pb_phi_model_closure(_dead_phi_model(), 0, D_MEAN, SIGMA, 0, 1e-3, 998.0, 0.01,
+                                       np.zeros(porebed.PB_CLOSURE_COUNT)),
+     (STATUS, INVALID_HANDLE, _live("model"))),
+    ("destroyed Phi model: closure_cells",
+     lambda: capi.pb_phi_model_closure_cells(_dead_phi_model(), 0, [D_MEAN], [SIGMA], 0,
+                                             np.zeros(1), None, None, None),
+     (STATUS, INVALID_HANDLE, _live("model"))),
+    ("destroyed Phi model: set_text", lambda: capi.pb_phi_model_set_text(_dead_phi_model(), 0, "x"),
+     (STATUS, INVALID_HANDLE, _live("model"))),
+    ("destroyed Phi model: set_setup",
+     lambda: capi.pb_phi_model_set_setup(_dead_phi_model(), 1, 0.4),
+     (STATUS, INVALID_HANDLE, _live("model"))),
+    ("destroyed Phi model: add_fit",
+     lambda: _with_fit(lambda f: capi.pb_phi_model_add_fit(_dead_phi_model(), 0, f, 0, 1e-3)),
+     (STATUS, INVALID_HANDLE, _live("model"))),
+    ("destroyed Phi model: add_function",
+     lambda: capi.pb_phi_model_add_function(_dead_phi_model(), porebed.PHI_TAU, 1, [1.2, 0.1],
+                                            None, 1e-3, 0.0, 1.0, 0),
+     (STATUS, INVALID_HANDLE, _live("model"))),
+    ("destroyed Phi model: write",
+     lambda: _unwritten("dead_model.json",
+                        lambda path: capi.pb_phi_model_write(_dead_phi_model(), path)),
+     (STATUS, INVALID_HANDLE, _live("model"))),
+    ("destroyed Phi model: destroyed again",
+     lambda: capi.pb_phi_model_destroy(_dead_phi_model()), (VALUE, None, None)),
+    ("destroyed fit: phi_model_add_fit",
+     lambda: _with_new_phi(lambda h: capi.pb_phi_model_add_fit(h, 0, _dead_fit(), 0, 1e-3)),
+     (STATUS, INVALID_HANDLE, _live("fit"))),
+    ("destroyed fit: covariance", lambda: capi.pb_fit_covariance(_dead_fit(), 2, np.zeros(9)),
+     (STATUS, INVALID_HANDLE, _live("fit"))),
 ]
 
 
@@ -3931,7 +5208,8 @@ def _probe_destroyed_handles():
 class _Survivors:
     """Objects made before a matrix runs. After every row they must still work and be unchanged:
     a distribution, a fit, a bed, a tortuosity result, a permeability result and its bed, a
-    low-level options handle of each kind (with a non-default value), and the memory limit."""
+    built-in and a built Phi model, a low-level options handle of each kind (with a non-default
+    value), and the memory limit."""
 
     def __init__(self):
         self.psd = paper_gaussian()
@@ -3946,6 +5224,11 @@ class _Survivors:
         self.pore_centers = self.pore_bed.centers.copy()
         self.pore = self.pore_bed.permeability(options=_PORE_SMALL)
         self.pressure = self.pore.pores()["pressure"].copy()
+        self.phi = _paper_a()
+        self.phi_closure = self.phi.closure(LE, D_MEAN, SIGMA, **_KW)
+        self.phi_built = _built_phi()
+        self.phi_built.set_text("name", "survivor")
+        self.phi_params = self.phi_built.params("S0_carman").params
         self.options = []
         for create, setter, getter, destroy, key, value in (
                 (capi.pb_rem_options_create, capi.pb_rem_options_set, capi.pb_rem_options_get,
@@ -3969,12 +5252,17 @@ class _Survivors:
         np.testing.assert_array_equal(self.ptm.paths()["tau"], self.ptm_tau)
         np.testing.assert_array_equal(self.pore_bed.centers, self.pore_centers)
         np.testing.assert_array_equal(self.pore.pores()["pressure"], self.pressure)
+        test.assertEqual(self.phi.closure(LE, D_MEAN, SIGMA, **_KW), self.phi_closure)
+        test.assertEqual((self.phi_built.name, self.phi_built.quantities),
+                         ("survivor", ("S0_carman",)))
+        np.testing.assert_array_equal(self.phi_built.params("S0_carman").params, self.phi_params)
         for handle, getter, _, key, value in self.options:
             test.assertEqual(getter(handle, key), (0, value))
         test.assertEqual(porebed.memory_limit(), self.memory_limit)
 
     def close(self):
-        for obj in (self.psd, self.fit, self.bed, self.ptm, self.pore, self.pore_bed):
+        for obj in (self.psd, self.fit, self.bed, self.ptm, self.pore, self.pore_bed, self.phi,
+                    self.phi_built):
             obj.close()
         for handle, _, destroy, _, _ in self.options:
             destroy(handle)
@@ -4041,6 +5329,9 @@ class BadInputMatrixTest(unittest.TestCase):
     def test_bad_pore_input_matrix(self):
         self._run_group("pore", BAD_PORE_INPUTS)
 
+    def test_bad_phi_input_matrix(self):
+        self._run_group("phi", BAD_PHI_INPUTS)
+
     def test_memory_limit_matrix(self):
         try:
             self._run_group("limits", BAD_LIMIT_INPUTS)
@@ -4068,7 +5359,8 @@ class BadInputMatrixTest(unittest.TestCase):
 _MATRIX_GROUPS = (("psd", "distributions, fits and closures"),
                   ("bed", "beds and the Radius Expansion Method"),
                   ("ptm", "geometric tortuosity"), ("pore", "permeability"),
-                  ("limits", "memory limit"), ("destroyed", "destroyed handles"))
+                  ("phi", "Phi models"), ("limits", "memory limit"),
+                  ("destroyed", "destroyed handles"))
 _matrix_summary = dict.fromkeys([group for group, _ in _MATRIX_GROUPS] + ["crashes"], 0)
 
 
