@@ -20,32 +20,46 @@
 !>   and so is the shortest-path tau map of a permeability run (`tau(tau_nx, tau_ny)`).
 !> - **Indices.** The index constants `PB_DIRECT_*`, `PB_FIT_STAT_*`, `PB_CLOSURE_*`,
 !>   `PB_BED_*` (bed properties), `PB_REM_*` (REM report), `PB_PTM_*` (tortuosity grid
-!>   summary) and `PB_PORE_*` (permeability summary) are 1-based here (C index + 1), so
+!>   summary), `PB_PORE_*` (permeability summary), the Phi model quantities `PB_PHI_POROSITY`
+!>   .. `PB_PHI_KOZENY_PAPER_CONSTANT` (capi/lists/phi_quantities.txt, `PB_PHI_COUNT` of them)
+!>   and the Phi model setup values `PB_PHI_SETUP_*` are 1-based here (C index + 1), so
 !>   `values(PB_DIRECT_S0_CARMAN)` is the Carman specific surface, `values(PB_CLOSURE_D)` the
 !>   OpenFOAM d, `report(PB_REM_POROSITY)` the porosity a REM run reached,
-!>   `summary(PB_PTM_TAU_MEAN)` the mean geometric tortuosity and `summary(PB_PORE_K)` the
-!>   permeability of the pore network;
+!>   `summary(PB_PTM_TAU_MEAN)` the mean geometric tortuosity, `summary(PB_PORE_K)` the
+!>   permeability of the pore network, `values(PB_PHI_S0_CARMAN)` of `pb_phi_model_eval()` a
+!>   Phi model's S0_carman(sigma) and `setup(PB_PHI_SETUP_D_MEAN)` its reference d_mean; the
+!>   procedures that take a quantity or a setup index (`pb_phi_model_quantity()`,
+!>   `pb_phi_model_params()`, `pb_phi_model_add_fit()`, `pb_phi_model_add_function()`,
+!>   `pb_phi_model_set_setup()`, `pb_phi_quantity_length_power()`) take these 1-based
+!>   constants too;
 !>   the key/unit functions (`pb_direct_property_key(i)`, `pb_fit_statistic_key(i)`,
 !>   `pb_closure_value_key(i)`, `pb_bed_property_key(i)`, `pb_rem_report_key(i)`,
 !>   `pb_rem_option_key(i)`, `pb_ptm_summary_key(i)`, `pb_ptm_option_key(i)`,
-!>   `pb_ptm_variant_name(i)`, `pb_pore_summary_key(i)`, `pb_pore_option_key(i)`, ...) and the
-!>   correlation index of
+!>   `pb_ptm_variant_name(i)`, `pb_pore_summary_key(i)`, `pb_pore_option_key(i)`,
+!>   `pb_phi_quantity_key(i)`, `pb_phi_setup_key(i)`, `pb_phi_model_builtin_name(i)`, ...) and
+!>   the correlation index of
 !>   `pb_tortuosity_correlation_text/range` (1..count) are 1-based too, and so are the start
 !>   points (i, j) of a tortuosity grid (1..nx, 1..ny) and the sphere and path indices
 !>   `pb_ptm_result_get_paths()` returns (0 for none, where C has -1), and the pore indices
 !>   of the throats `pb_pore_result_get_throats()` returns. Values that are not
 !>   indices keep their C numbers: model numbers (1..6, `PB_MODEL_BEST` = 0), laws
-!>   (`PB_LAW_*`), statuses (also the path statuses `PB_PATH_*`), the axes `PB_AXIS_*`, the
-!>   flag bits `PB_BED_PERIODIC_X/Y`, and the field selectors `PB_CORRELATION_*`. Messages
-!>   from the C library, and the files it writes, quote 0-based element (and sphere, start
-!>   point and path) indices.
+!>   (`PB_LAW_*`, also the network-calibrated `PB_LAW_NETWORK_*`), statuses (also the path
+!>   statuses `PB_PATH_*`), the axes `PB_AXIS_*`, the flag bits `PB_BED_PERIODIC_X/Y`,
+!>   `PB_PHI_EXTRAPOLATE` and `PB_PHI_VALUE_*`, and the field selectors `PB_CORRELATION_*` and
+!>   `PB_PHI_FIELD_*`. Messages from the C library, and the files it writes, quote 0-based
+!>   element (and sphere, start point, path, cell and quantity) indices.
+!> - **Matrices.** A k x k covariance (`pb_fit_covariance()`, `pb_phi_model_params()`,
+!>   `pb_phi_model_add_function()`) is a `covariance(k, k)` array with `covariance(i, j)` =
+!>   Cov(p_i, p_j): the binding transposes C's row-major storage, so the first index is that of
+!>   p_i (the matrix is symmetric anyway).
 !> - **Strings.** Strings returned are `character(len=:), allocatable`. Input strings (zone
-!>   names, correlation keys, file paths, REM, PTM and pore option keys, PTM rule set names) are
+!>   names, correlation keys, file paths, REM, PTM and pore option keys, PTM rule set names,
+!>   built-in Phi model names, Phi model text fields) are
 !>   passed to C as NUL-terminated copies without their trailing blanks (`trim`), so
 !>   blank-padded fixed-length variables work; one containing `c_null_char` is refused.
 !> - **Handles.** `type(pb_psd)`, `type(pb_fit)`, `type(pb_bed)`, `type(pb_rem_options)`,
-!>   `type(pb_ptm_options)`, `type(pb_ptm_result)`, `type(pb_pore_options)` and
-!>   `type(pb_pore_result)` hold an opaque C pointer; an unset
+!>   `type(pb_ptm_options)`, `type(pb_ptm_result)`, `type(pb_pore_options)`,
+!>   `type(pb_pore_result)` and `type(pb_phi_model)` hold an opaque C pointer; an unset
 !>   handle has `ptr = c_null_ptr`. Handles are plain values
 !>   (no finalizer): copying one copies the reference, and the matching `pb_*_destroy()` must
 !>   be called exactly once per created handle.
@@ -114,6 +128,19 @@
 !>   print *, 'K', k_summary(PB_PORE_K), ' m2, K / K_Ergun', k_summary(PB_PORE_K_OVER_ERGUN)
 !>   call pb_pore_options_destroy(pore)
 !> @endcode
+!> and, in a solver, the closure of every cell of a segregated bed (its sigma varying from cell
+!> to cell) from a study's Phi model - its model.json, or the paper's built-in functions:
+!> @code{.f90}
+!>   type(pb_phi_model) :: phi
+!>   real(c_double) :: d_cells(n), sigma_cells(n), d(n), f(n), porosity_cells(n)
+!>   integer(c_int32_t) :: cell_flags(n)
+!>   call pb_phi_model_builtin('paper-A', phi, ierr)       ! or pb_phi_model_load('model.json', ...)
+!>   d_cells = 6.072e-3_c_double                           ! [m] d_mean of each cell
+!>   sigma_cells = ...                                     ! [m] sigma of each cell
+!>   call pb_phi_model_closure_cells(phi, PB_LAW_ERGUN, d_cells, sigma_cells, 0, d, f, &
+!>                                   porosity_cells, cell_flags, ierr)
+!>   call pb_phi_model_destroy(phi)
+!> @endcode
 module porebed
   use, intrinsic :: iso_c_binding, only: c_ptr, c_funptr, c_null_ptr, c_null_funptr, c_char, &
                                          c_null_char, c_int32_t, c_int64_t, c_double, &
@@ -121,10 +148,11 @@ module porebed
   implicit none
   private
 
-  ! Status codes, log levels, rounding modes, flags, cumulative bases, path statuses, axes and
-  ! the (1-based) indices of the output arrays (direct properties, fit statistics, closure
-  ! values, bed properties, REM report, PTM summary), generated from capi/lists/*.txt. Do not
-  ! edit between the markers.
+  ! Status codes, log levels, rounding modes, flags, cumulative bases, path statuses, axes, Phi
+  ! model flags and fields, and the (1-based) indices of the output arrays (direct properties,
+  ! fit statistics, closure values, bed properties, REM report, PTM summary, permeability
+  ! summary, Phi model quantities and setup), generated from capi/lists/*.txt. Do not edit
+  ! between the markers.
 ! BEGIN GENERATED: constants (scripts/gen-lists)
   integer(c_int32_t), parameter, public :: PB_OK = 0
   integer(c_int32_t), parameter, public :: PB_ERR_INVALID_ARGUMENT = 1
@@ -446,6 +474,18 @@ module porebed
     type(c_ptr) :: ptr = c_null_ptr
   end type pb_pore_result
 
+  !> Handle of a Phi model (C `pb_phi_model*`): a study's fitted functions of x = sigma/d_mean
+  !> (porosity, S0, tau, K, ...), their covariance, fitted range and setup, for a solver to
+  !> evaluate at run time. Unset when `ptr` is `c_null_ptr`. Received from
+  !> `pb_phi_model_load()` (a model.json), `pb_phi_model_builtin()` (the paper's functions) or
+  !> `pb_phi_model_create()` (a builder), and released with `pb_phi_model_destroy()`. A loaded or
+  !> built-in model is immutable and may be read by several threads at once (the evaluation
+  !> procedures are thread-safe); the builder procedures change a model and must not run while
+  !> another thread uses it.
+  type, public :: pb_phi_model
+    type(c_ptr) :: ptr = c_null_ptr
+  end type pb_phi_model
+
   !> The direct properties of a bed (`pb_direct_properties_t()`), one named component per
   !> entry of the `PB_DIRECT_*` list. Units in brackets.
   type, public :: pb_direct_t
@@ -516,6 +556,7 @@ module porebed
   public :: pb_fit_models, pb_fit_destroy, pb_fit_best, pb_fit_model_info, pb_fit_model_note
   public :: pb_fit_params, pb_fit_stderrs, pb_fit_statistics, pb_fit_residuals, pb_fit_eval
   public :: pb_fit_sensitivity, pb_fit_statistic_count, pb_fit_statistic_key
+  public :: pb_fit_covariance
   public :: pb_model_param_count, pb_model_formula, pb_model_eval, pb_sensitivity
   public :: pb_closure_coefficients, pb_closure_kozeny_carman, pb_closure_pressure_gradient
   public :: pb_closure_openfoam_entry, pb_closure_for_distribution, pb_closure_runtime
@@ -547,6 +588,15 @@ module porebed
   public :: pb_pore_result_get_summary, pb_pore_result_get_tau_map, pb_pore_result_get_pores
   public :: pb_pore_result_get_throats, pb_pore_result_write_vtk
   public :: pb_pore_summary_value_count, pb_pore_summary_key, pb_pore_summary_unit
+  public :: pb_phi_model_load, pb_phi_model_builtin, pb_phi_model_builtin_count
+  public :: pb_phi_model_builtin_name, pb_phi_model_destroy, pb_phi_model_info
+  public :: pb_phi_model_text, pb_phi_model_get_setup, pb_phi_model_quantity
+  public :: pb_phi_model_params, pb_phi_model_eval, pb_phi_model_closure
+  public :: pb_phi_model_closure_cells, pb_phi_model_create, pb_phi_model_set_text
+  public :: pb_phi_model_set_setup, pb_phi_model_add_fit, pb_phi_model_add_function
+  public :: pb_phi_model_write, pb_phi_quantity_count, pb_phi_quantity_key
+  public :: pb_phi_quantity_unit, pb_phi_quantity_length_power, pb_phi_setup_value_count
+  public :: pb_phi_setup_key, pb_phi_setup_unit
 
   !> Fit the models of Table 2: `pb_fit_models(x, y, model_mask, fit, ierr)` with unit
   !> weights, or `pb_fit_models(x, y, weights, model_mask, fit, ierr)`.
@@ -860,6 +910,17 @@ module porebed
       real(c_double), intent(out) :: stderrs(*)
       integer(c_int32_t) :: status
     end function c_pb_fit_stderrs
+
+    ! pb_status pb_fit_covariance(const pb_fit* fit, int32_t model, int32_t capacity,
+    !     double* covariance)
+    function c_pb_fit_covariance(fit, model, capacity, covariance) &
+        bind(C, name="pb_fit_covariance") result(status)
+      import :: c_ptr, c_double, c_int32_t
+      type(c_ptr), value :: fit
+      integer(c_int32_t), value :: model, capacity
+      real(c_double), intent(out) :: covariance(*)
+      integer(c_int32_t) :: status
+    end function c_pb_fit_covariance
 
     ! pb_status pb_fit_statistics(const pb_fit* fit, int32_t model, int32_t capacity,
     !     double* values)
@@ -1709,6 +1770,270 @@ module porebed
       integer(c_int32_t), value :: index
       type(c_ptr) :: str
     end function c_pb_pore_summary_unit
+
+    ! --- Phi(sigma) at run time: a study's fitted functions in a solver ---------------------
+
+    ! pb_status pb_phi_model_load(const char* path, pb_phi_model** out)
+    function c_pb_phi_model_load(path, out) bind(C, name="pb_phi_model_load") result(status)
+      import :: c_ptr, c_char, c_int32_t
+      character(kind=c_char), intent(in) :: path(*)
+      type(c_ptr), intent(out) :: out
+      integer(c_int32_t) :: status
+    end function c_pb_phi_model_load
+
+    ! pb_status pb_phi_model_builtin(const char* name, pb_phi_model** out)
+    function c_pb_phi_model_builtin(name, out) bind(C, name="pb_phi_model_builtin") &
+        result(status)
+      import :: c_ptr, c_char, c_int32_t
+      character(kind=c_char), intent(in) :: name(*)
+      type(c_ptr), intent(out) :: out
+      integer(c_int32_t) :: status
+    end function c_pb_phi_model_builtin
+
+    ! int32_t pb_phi_model_builtin_count(void)
+    function c_pb_phi_model_builtin_count() bind(C, name="pb_phi_model_builtin_count") result(n)
+      import :: c_int32_t
+      integer(c_int32_t) :: n
+    end function c_pb_phi_model_builtin_count
+
+    ! const char* pb_phi_model_builtin_name(int32_t index)
+    function c_pb_phi_model_builtin_name(index) bind(C, name="pb_phi_model_builtin_name") &
+        result(str)
+      import :: c_ptr, c_int32_t
+      integer(c_int32_t), value :: index
+      type(c_ptr) :: str
+    end function c_pb_phi_model_builtin_name
+
+    ! void pb_phi_model_destroy(pb_phi_model* model)
+    subroutine c_pb_phi_model_destroy(model) bind(C, name="pb_phi_model_destroy")
+      import :: c_ptr
+      type(c_ptr), value :: model
+    end subroutine c_pb_phi_model_destroy
+
+    ! pb_status pb_phi_model_info(const pb_phi_model* model, int32_t* format_version,
+    !     int32_t* n_quantities, double* x_min, double* x_max)
+    function c_pb_phi_model_info(model, format_version, n_quantities, x_min, x_max) &
+        bind(C, name="pb_phi_model_info") result(status)
+      import :: c_ptr, c_double, c_int32_t
+      type(c_ptr), value :: model
+      integer(c_int32_t), intent(out) :: format_version, n_quantities
+      real(c_double), intent(out) :: x_min, x_max
+      integer(c_int32_t) :: status
+    end function c_pb_phi_model_info
+
+    ! const char* pb_phi_model_text(const pb_phi_model* model, int32_t field)
+    function c_pb_phi_model_text(model, field) bind(C, name="pb_phi_model_text") result(str)
+      import :: c_ptr, c_int32_t
+      type(c_ptr), value :: model
+      integer(c_int32_t), value :: field
+      type(c_ptr) :: str
+    end function c_pb_phi_model_text
+
+    ! pb_status pb_phi_model_get_setup(const pb_phi_model* model, int32_t capacity,
+    !     double* values)
+    function c_pb_phi_model_get_setup(model, capacity, values) &
+        bind(C, name="pb_phi_model_get_setup") result(status)
+      import :: c_ptr, c_double, c_int32_t
+      type(c_ptr), value :: model
+      integer(c_int32_t), value :: capacity
+      real(c_double), intent(out) :: values(*)
+      integer(c_int32_t) :: status
+    end function c_pb_phi_model_get_setup
+
+    ! pb_status pb_phi_model_quantity(const pb_phi_model* model, int32_t quantity,
+    !     int32_t* present, int32_t* fit_model, int32_t* n_params, double* x_min, double* x_max,
+    !     int64_t* n_points)
+    function c_pb_phi_model_quantity(model, quantity, holds, fit_model, n_params, x_min, x_max, &
+                                     n_points) bind(C, name="pb_phi_model_quantity") result(status)
+      import :: c_ptr, c_double, c_int32_t, c_int64_t
+      type(c_ptr), value :: model
+      integer(c_int32_t), value :: quantity
+      integer(c_int32_t), intent(out) :: holds, fit_model, n_params
+      real(c_double), intent(out) :: x_min, x_max
+      integer(c_int64_t), intent(out) :: n_points
+      integer(c_int32_t) :: status
+    end function c_pb_phi_model_quantity
+
+    ! pb_status pb_phi_model_params(const pb_phi_model* model, int32_t quantity,
+    !     int32_t capacity, double* params, int32_t covariance_capacity, double* covariance)
+    !     (params and covariance may be NULL: absent here)
+    function c_pb_phi_model_params(model, quantity, capacity, params, covariance_capacity, &
+                                   covariance) bind(C, name="pb_phi_model_params") result(status)
+      import :: c_ptr, c_double, c_int32_t
+      type(c_ptr), value :: model
+      integer(c_int32_t), value :: quantity, capacity
+      real(c_double), intent(inout), optional :: params(*)
+      integer(c_int32_t), value :: covariance_capacity
+      real(c_double), intent(inout), optional :: covariance(*)
+      integer(c_int32_t) :: status
+    end function c_pb_phi_model_params
+
+    ! pb_status pb_phi_model_eval(const pb_phi_model* model, double d_mean, double sigma,
+    !     int32_t flags, int32_t capacity, double* values, double* sd, int32_t* value_flags)
+    !     (sd and value_flags may be NULL: absent here)
+    function c_pb_phi_model_eval(model, d_mean, sigma, flags, capacity, values, sd, value_flags) &
+        bind(C, name="pb_phi_model_eval") result(status)
+      import :: c_ptr, c_double, c_int32_t
+      type(c_ptr), value :: model
+      real(c_double), value :: d_mean, sigma
+      integer(c_int32_t), value :: flags, capacity
+      real(c_double), intent(inout) :: values(*)
+      real(c_double), intent(inout), optional :: sd(*)
+      integer(c_int32_t), intent(inout), optional :: value_flags(*)
+      integer(c_int32_t) :: status
+    end function c_pb_phi_model_eval
+
+    ! pb_status pb_phi_model_closure(const pb_phi_model* model, int32_t law, double d_mean,
+    !     double sigma, int32_t flags, double mu, double rho, double velocity, int32_t capacity,
+    !     double* values, int32_t* value_flags)   (value_flags may be NULL: absent here)
+    function c_pb_phi_model_closure(model, law, d_mean, sigma, flags, mu, rho, velocity, &
+                                    capacity, values, value_flags) &
+        bind(C, name="pb_phi_model_closure") result(status)
+      import :: c_ptr, c_double, c_int32_t
+      type(c_ptr), value :: model
+      integer(c_int32_t), value :: law
+      real(c_double), value :: d_mean, sigma
+      integer(c_int32_t), value :: flags
+      real(c_double), value :: mu, rho, velocity
+      integer(c_int32_t), value :: capacity
+      real(c_double), intent(inout) :: values(*)
+      integer(c_int32_t), intent(inout), optional :: value_flags
+      integer(c_int32_t) :: status
+    end function c_pb_phi_model_closure
+
+    ! pb_status pb_phi_model_closure_cells(const pb_phi_model* model, int32_t law, int64_t n,
+    !     const double* d_mean, const double* sigma, int32_t flags, double* d, double* f,
+    !     double* porosity, int32_t* cell_flags)   (d, f, porosity, cell_flags may be NULL:
+    !     absent here)
+    function c_pb_phi_model_closure_cells(model, law, n, d_mean, sigma, flags, d, f, porosity, &
+                                          cell_flags) &
+        bind(C, name="pb_phi_model_closure_cells") result(status)
+      import :: c_ptr, c_double, c_int32_t, c_int64_t
+      type(c_ptr), value :: model
+      integer(c_int32_t), value :: law
+      integer(c_int64_t), value :: n
+      real(c_double), intent(in) :: d_mean(*), sigma(*)
+      integer(c_int32_t), value :: flags
+      real(c_double), intent(inout), optional :: d(*), f(*), porosity(*)
+      integer(c_int32_t), intent(inout), optional :: cell_flags(*)
+      integer(c_int32_t) :: status
+    end function c_pb_phi_model_closure_cells
+
+    ! pb_status pb_phi_model_create(double d_mean, pb_phi_model** out)
+    function c_pb_phi_model_create(d_mean, out) bind(C, name="pb_phi_model_create") &
+        result(status)
+      import :: c_ptr, c_double, c_int32_t
+      real(c_double), value :: d_mean
+      type(c_ptr), intent(out) :: out
+      integer(c_int32_t) :: status
+    end function c_pb_phi_model_create
+
+    ! pb_status pb_phi_model_set_text(pb_phi_model* model, int32_t field, const char* value)
+    function c_pb_phi_model_set_text(model, field, value) bind(C, name="pb_phi_model_set_text") &
+        result(status)
+      import :: c_ptr, c_char, c_int32_t
+      type(c_ptr), value :: model
+      integer(c_int32_t), value :: field
+      character(kind=c_char), intent(in) :: value(*)
+      integer(c_int32_t) :: status
+    end function c_pb_phi_model_set_text
+
+    ! pb_status pb_phi_model_set_setup(pb_phi_model* model, int32_t index, double value)
+    function c_pb_phi_model_set_setup(model, index, value) &
+        bind(C, name="pb_phi_model_set_setup") result(status)
+      import :: c_ptr, c_double, c_int32_t
+      type(c_ptr), value :: model
+      integer(c_int32_t), value :: index
+      real(c_double), value :: value
+      integer(c_int32_t) :: status
+    end function c_pb_phi_model_set_setup
+
+    ! pb_status pb_phi_model_add_fit(pb_phi_model* model, int32_t quantity, const pb_fit* fit,
+    !     int32_t fit_model, double x_unit)
+    function c_pb_phi_model_add_fit(model, quantity, fit, fit_model, x_unit) &
+        bind(C, name="pb_phi_model_add_fit") result(status)
+      import :: c_ptr, c_double, c_int32_t
+      type(c_ptr), value :: model
+      integer(c_int32_t), value :: quantity
+      type(c_ptr), value :: fit
+      integer(c_int32_t), value :: fit_model
+      real(c_double), value :: x_unit
+      integer(c_int32_t) :: status
+    end function c_pb_phi_model_add_fit
+
+    ! pb_status pb_phi_model_add_function(pb_phi_model* model, int32_t quantity,
+    !     int32_t fit_model, int32_t n_params, const double* params, const double* covariance,
+    !     double x_unit, double x_min, double x_max, int64_t n_points)
+    !     (covariance may be NULL: absent here)
+    function c_pb_phi_model_add_function(model, quantity, fit_model, n_params, params, &
+                                         covariance, x_unit, x_min, x_max, n_points) &
+        bind(C, name="pb_phi_model_add_function") result(status)
+      import :: c_ptr, c_double, c_int32_t, c_int64_t
+      type(c_ptr), value :: model
+      integer(c_int32_t), value :: quantity, fit_model, n_params
+      real(c_double), intent(in) :: params(*)
+      real(c_double), intent(in), optional :: covariance(*)
+      real(c_double), value :: x_unit, x_min, x_max
+      integer(c_int64_t), value :: n_points
+      integer(c_int32_t) :: status
+    end function c_pb_phi_model_add_function
+
+    ! pb_status pb_phi_model_write(const pb_phi_model* model, const char* path)
+    function c_pb_phi_model_write(model, path) bind(C, name="pb_phi_model_write") result(status)
+      import :: c_ptr, c_char, c_int32_t
+      type(c_ptr), value :: model
+      character(kind=c_char), intent(in) :: path(*)
+      integer(c_int32_t) :: status
+    end function c_pb_phi_model_write
+
+    ! int32_t pb_phi_quantity_count(void)
+    function c_pb_phi_quantity_count() bind(C, name="pb_phi_quantity_count") result(n)
+      import :: c_int32_t
+      integer(c_int32_t) :: n
+    end function c_pb_phi_quantity_count
+
+    ! const char* pb_phi_quantity_key(int32_t index)
+    function c_pb_phi_quantity_key(index) bind(C, name="pb_phi_quantity_key") result(str)
+      import :: c_ptr, c_int32_t
+      integer(c_int32_t), value :: index
+      type(c_ptr) :: str
+    end function c_pb_phi_quantity_key
+
+    ! const char* pb_phi_quantity_unit(int32_t index)
+    function c_pb_phi_quantity_unit(index) bind(C, name="pb_phi_quantity_unit") result(str)
+      import :: c_ptr, c_int32_t
+      integer(c_int32_t), value :: index
+      type(c_ptr) :: str
+    end function c_pb_phi_quantity_unit
+
+    ! pb_status pb_phi_quantity_length_power(int32_t index, int32_t* power)
+    function c_pb_phi_quantity_length_power(index, power) &
+        bind(C, name="pb_phi_quantity_length_power") result(status)
+      import :: c_int32_t
+      integer(c_int32_t), value :: index
+      integer(c_int32_t), intent(out) :: power
+      integer(c_int32_t) :: status
+    end function c_pb_phi_quantity_length_power
+
+    ! int32_t pb_phi_setup_value_count(void)
+    function c_pb_phi_setup_value_count() bind(C, name="pb_phi_setup_value_count") result(n)
+      import :: c_int32_t
+      integer(c_int32_t) :: n
+    end function c_pb_phi_setup_value_count
+
+    ! const char* pb_phi_setup_key(int32_t index)
+    function c_pb_phi_setup_key(index) bind(C, name="pb_phi_setup_key") result(str)
+      import :: c_ptr, c_int32_t
+      integer(c_int32_t), value :: index
+      type(c_ptr) :: str
+    end function c_pb_phi_setup_key
+
+    ! const char* pb_phi_setup_unit(int32_t index)
+    function c_pb_phi_setup_unit(index) bind(C, name="pb_phi_setup_unit") result(str)
+      import :: c_ptr, c_int32_t
+      integer(c_int32_t), value :: index
+      type(c_ptr) :: str
+    end function c_pb_phi_setup_unit
   end interface
 
 contains
@@ -2366,6 +2691,53 @@ contains
       ierr = c_pb_fit_stderrs(fit%ptr, model, 0_c_int32_t, empty)
     end if
   end subroutine pb_fit_stderrs
+
+  !> Covariance of the parameters p1..pk of a fitted model (printed form of Table 2: the Ceres
+  !> covariance of the internal parameters, dense SVD, scaled by RSS/(n - k) and carried to the
+  !> printed form by the Jacobian of the map between the two) into `covariance(1:k, 1:k)`:
+  !> `covariance(i, j)` is Cov(p_i, p_j), and its diagonal is the square of `pb_fit_stderrs()`.
+  !> NaN everywhere where the Jacobian is rank deficient (see the note). C's row-major k x k
+  !> array is transposed here, so that the first index is that of p_i whatever the storage
+  !> order; the matrix is symmetric anyway.
+  !> @param fit         the fit
+  !> @param model       1..6, or `PB_MODEL_BEST`
+  !> @param covariance  shape (m1, m2) with m1 >= k and m2 >= k (k from `pb_fit_model_info()` or
+  !>                    `pb_model_param_count()`); elements beyond (1:k, 1:k) are left alone, and
+  !>                    all of it on failure (`intent(inout)`)
+  !> @param ierr        `PB_OK`; `PB_ERR_NULL_POINTER` ("fit"); `PB_ERR_INVALID_HANDLE` (a
+  !>                    destroyed fit); `PB_ERR_OUT_OF_RANGE` ("model", or the model was not
+  !>                    fitted); `PB_ERR_NOT_CONVERGED` (`PB_MODEL_BEST` without a best model);
+  !>                    `PB_ERR_BUFFER_TOO_SMALL` ("capacity": fewer than k*k elements);
+  !>                    `PB_ERR_INVALID_ARGUMENT` (k*k elements or more but an extent below k,
+  !>                    e.g. shape (k*k, 1): checked here after C, message cleared to "")
+  subroutine pb_fit_covariance(fit, model, covariance, ierr)
+    type(pb_fit), intent(in) :: fit
+    integer(c_int32_t), intent(in) :: model
+    real(c_double), intent(inout) :: covariance(:, :)
+    integer(c_int32_t), intent(out) :: ierr
+    real(c_double), allocatable :: buffer(:)
+    integer(c_int32_t) :: k_max, k, model_status, converged, whiteness, exact_fit
+    integer :: stat
+
+    ! C writes k*k values, k unknown until the model is resolved: a buffer for the largest k.
+    k_max = max_param_count()
+    allocate(buffer(k_max * k_max), stat=stat)
+    if (stat /= 0) then
+      ierr = PB_ERR_OUT_OF_MEMORY
+      return
+    end if
+    ierr = c_pb_fit_covariance(fit%ptr, model, &
+                               capacity32(min(size(covariance, kind=c_int64_t), &
+                                              size(buffer, kind=c_int64_t))), buffer)
+    if (ierr /= PB_OK) return
+    ierr = c_pb_fit_model_info(fit%ptr, model, model_status, k, converged, whiteness, exact_fit)
+    if (ierr /= PB_OK) return
+    if (size(covariance, 1) < k .or. size(covariance, 2) < k) then
+      call refuse(PB_ERR_INVALID_ARGUMENT, ierr)
+      return
+    end if
+    covariance(1:k, 1:k) = from_row_major(buffer, k)
+  end subroutine pb_fit_covariance
 
   !> Statistics of a fitted model: `values(PB_FIT_STAT_AIC)` is its AIC, and so on for every
   !> `PB_FIT_STAT_*` index (1-based; keys from `pb_fit_statistic_key()`).
@@ -4211,6 +4583,676 @@ contains
   end function pb_pore_summary_unit
 
   ! =======================================================================================
+  ! Phi(sigma) at run time: a study's fitted functions in a solver (docs/runtime.md)
+  ! =======================================================================================
+  !
+  ! A Phi model holds, for each quantity `PB_PHI_POROSITY` .. `PB_PHI_KOZENY_PAPER_CONSTANT` it
+  ! has a function for, y(x) of x = sigma/d_mean (a Table 2 model), its covariance, the x range
+  ! it was fitted on and the setup of the beds. A quantity of dimension length^p is stored as
+  ! Q/d_mean^p, so Q(d_mean, sigma) = d_mean^p y(sigma/d_mean): one model serves any d_mean.
+  ! Range policy: outside the fitted range of a function a value is refused with
+  ! `PB_ERR_OUT_OF_RANGE`, unless `PB_PHI_EXTRAPOLATE` is passed in `flags`: it is then computed
+  ! and flagged `PB_PHI_VALUE_EXTRAPOLATED`.
+
+  !> Read a model file (JSON, "format": "porebed-phi-model"), e.g. the model.json that
+  !> `porebed study` writes. Every key is checked; quantities this library does not know (from
+  !> a newer porebed) are skipped with a `PB_LOG_WARNING` message.
+  !> @param path   file name, at most 64 MiB; trailing blanks are ignored
+  !> @param model  receives the model; unset on failure; release with `pb_phi_model_destroy()`
+  !> @param ierr   `PB_OK`; `PB_ERR_IO` (cannot open or read, e.g. a missing file or a folder;
+  !>               the message quotes the path); `PB_ERR_PARSE` (malformed or truncated JSON, a
+  !>               missing key, an unknown model name, a covariance that is not symmetric
+  !>               positive definite, ...: the message names the file and the key);
+  !>               `PB_ERR_UNSUPPORTED` (a "format_version" newer than this library reads);
+  !>               `PB_ERR_RESOURCE_LIMIT` (above 64 MiB); `PB_ERR_INVALID_ARGUMENT` (a path
+  !>               containing `c_null_char`: checked here, message "")
+  subroutine pb_phi_model_load(path, model, ierr)
+    character(len=*), intent(in) :: path
+    type(pb_phi_model), intent(out) :: model
+    integer(c_int32_t), intent(out) :: ierr
+    type(c_ptr) :: handle
+
+    handle = c_null_ptr
+    if (index(path, c_null_char) > 0) then
+      call refuse(PB_ERR_INVALID_ARGUMENT, ierr)
+      return
+    end if
+    ierr = c_pb_phi_model_load(trim(path) // c_null_char, handle)
+    if (ierr == PB_OK) model%ptr = handle
+  end subroutine pb_phi_model_load
+
+  !> A built-in model of the paper's published functions, usable without a study: "paper-A"
+  !> (set A, REM k = 1e-4: Eqs. 11-20 and Table 3's direct functions) or "paper-B" (set B,
+  !> k = 1e-3: tau of Eq. 20 and Table 3; no porosity, so the laws that need one refuse it with
+  !> `PB_ERR_UNSUPPORTED`). Both at the paper's d_mean = 6.072 mm over sigma = 0.0001 .. 1.15 mm,
+  !> without covariance (uncertainties NaN, flagged `PB_PHI_VALUE_NO_UNCERTAINTY`).
+  !> @param name   a name of `pb_phi_model_builtin_name()`; trailing blanks are ignored
+  !> @param model  receives the model; unset on failure; release with `pb_phi_model_destroy()`
+  !> @param ierr   `PB_OK`; `PB_ERR_OUT_OF_RANGE` ("name", listing the built-in names);
+  !>               `PB_ERR_INVALID_ARGUMENT` (a name containing `c_null_char`: checked here,
+  !>               message "")
+  subroutine pb_phi_model_builtin(name, model, ierr)
+    character(len=*), intent(in) :: name
+    type(pb_phi_model), intent(out) :: model
+    integer(c_int32_t), intent(out) :: ierr
+    type(c_ptr) :: handle
+
+    handle = c_null_ptr
+    if (index(name, c_null_char) > 0) then
+      call refuse(PB_ERR_INVALID_ARGUMENT, ierr)
+      return
+    end if
+    ierr = c_pb_phi_model_builtin(trim(name) // c_null_char, handle)
+    if (ierr == PB_OK) model%ptr = handle
+  end subroutine pb_phi_model_builtin
+
+  !> Number of built-in models; `pb_phi_model_builtin_name(1..count)` lists them.
+  function pb_phi_model_builtin_count() result(n)
+    integer(c_int32_t) :: n
+    n = c_pb_phi_model_builtin_count()
+  end function pb_phi_model_builtin_count
+
+  !> Name of a built-in model, e.g. "paper-A" for index 1.
+  !> @param index  1-based, 1..`pb_phi_model_builtin_count()`
+  !> @return       the name, or "" if `index` is out of range
+  function pb_phi_model_builtin_name(index) result(str)
+    integer(c_int32_t), intent(in) :: index
+    character(len=:), allocatable :: str
+    str = pb_c_string(c_pb_phi_model_builtin_name(c_index(index)))
+  end function pb_phi_model_builtin_name
+
+  !> Destroy a model and reset the handle to unset. An unset handle is accepted and ignored.
+  !> Elemental: accepts arrays of handles.
+  impure elemental subroutine pb_phi_model_destroy(model)
+    type(pb_phi_model), intent(inout) :: model
+    if (c_associated(model%ptr)) call c_pb_phi_model_destroy(model%ptr)
+    model%ptr = c_null_ptr
+  end subroutine pb_phi_model_destroy
+
+  !> Size and range of a model. Every output is optional (pass `ierr=` by keyword then) and
+  !> `intent(inout)`: unchanged on failure.
+  !> @param model           the model
+  !> @param format_version  the file format version it was read from (or would be written in)
+  !> @param n_quantities    number of quantities it holds a function for
+  !> @param x_min, x_max    range of x = sigma/d_mean common to all its functions (the
+  !>                        intersection of their fitted ranges; NaN for a model without any)
+  !> @param ierr            `PB_OK`; `PB_ERR_NULL_POINTER` (unset handle, "model");
+  !>                        `PB_ERR_INVALID_HANDLE` (a destroyed model)
+  subroutine pb_phi_model_info(model, format_version, n_quantities, x_min, x_max, ierr)
+    type(pb_phi_model), intent(in) :: model
+    integer(c_int32_t), intent(inout), optional :: format_version, n_quantities
+    real(c_double), intent(inout), optional :: x_min, x_max
+    integer(c_int32_t), intent(out) :: ierr
+    integer(c_int32_t) :: c_version, c_count
+    real(c_double) :: c_min, c_max
+
+    ierr = c_pb_phi_model_info(model%ptr, c_version, c_count, c_min, c_max)
+    if (ierr /= PB_OK) return
+    if (present(format_version)) format_version = c_version
+    if (present(n_quantities)) n_quantities = c_count
+    if (present(x_min)) x_min = c_min
+    if (present(x_max)) x_max = c_max
+  end subroutine pb_phi_model_info
+
+  !> A text field of a model, e.g. its name or the SHA-256 of its study's description.
+  !> @param model  the model
+  !> @param field  a `PB_PHI_FIELD_*` value (`PB_PHI_FIELD_NAME`, ..., `PB_PHI_FIELD_ORIGIN`: the
+  !>               path it was loaded from, builtin:<name>, or created; passed unchanged, these
+  !>               are selectors, not indices)
+  !> @param text   receives the text ("" when the model does not say, and "" on failure)
+  !> @param ierr   `PB_OK`; `PB_ERR_NULL_POINTER` ("model"); `PB_ERR_INVALID_HANDLE` (a
+  !>               destroyed model); `PB_ERR_OUT_OF_RANGE` ("field"). The C function returns
+  !>               only NULL on failure; these codes are the ones its checks raise (a dead handle
+  !>               is told by its message), and `pb_last_error_message()` holds that message.
+  subroutine pb_phi_model_text(model, field, text, ierr)
+    type(pb_phi_model), intent(in) :: model
+    integer(c_int32_t), intent(in) :: field
+    character(len=:), allocatable, intent(out) :: text
+    integer(c_int32_t), intent(out) :: ierr
+    type(c_ptr) :: str
+
+    str = c_pb_phi_model_text(model%ptr, field)
+    text = pb_c_string(str)
+    if (c_associated(str)) then
+      ierr = PB_OK
+    else if (.not. c_associated(model%ptr)) then
+      ierr = PB_ERR_NULL_POINTER
+    else if (index(pb_last_error_message(), ' is not a live ') > 0) then
+      ierr = PB_ERR_INVALID_HANDLE
+    else
+      ierr = PB_ERR_OUT_OF_RANGE
+    end if
+  end subroutine pb_phi_model_text
+
+  !> The setup of the model's beds: `values(PB_PHI_SETUP_D_MEAN)` is the reference mean
+  !> diameter [m], and so on for every `PB_PHI_SETUP_*` index (1-based; keys and units from
+  !> `pb_phi_setup_key()` / `pb_phi_setup_unit()`); NaN where the model does not say.
+  !> @param model   the model
+  !> @param values  size >= `PB_PHI_SETUP_COUNT`; its size is the capacity
+  !> @param ierr    `PB_OK`; `PB_ERR_NULL_POINTER` ("model"); `PB_ERR_INVALID_HANDLE`;
+  !>                `PB_ERR_BUFFER_TOO_SMALL` ("capacity")
+  subroutine pb_phi_model_get_setup(model, values, ierr)
+    type(pb_phi_model), intent(in) :: model
+    real(c_double), intent(out) :: values(:)
+    integer(c_int32_t), intent(out) :: ierr
+    real(c_double) :: empty(1)
+
+    if (size(values) > 0) then
+      ierr = c_pb_phi_model_get_setup(model%ptr, capacity32(size(values, kind=c_int64_t)), values)
+    else
+      ierr = c_pb_phi_model_get_setup(model%ptr, 0_c_int32_t, empty)
+    end if
+  end subroutine pb_phi_model_get_setup
+
+  !> One quantity's function. Every output is optional (pass `ierr=` by keyword then) and
+  !> `intent(inout)`: unchanged on failure. For a quantity the model does not hold, `holds` is
+  !> .false., `fit_model`, `n_params` and `n_points` 0 and the range NaN.
+  !> @param model      the model
+  !> @param quantity   1-based, a `PB_PHI_*` quantity (`PB_PHI_POROSITY`, `PB_PHI_S0_CARMAN`,
+  !>                   ..., 1..`PB_PHI_COUNT`)
+  !> @param holds      .true. if the model holds a function for it (C's `present`)
+  !> @param fit_model  its Table 2 model, 1..6
+  !> @param n_params   k, as `pb_model_param_count(fit_model)`
+  !> @param x_min, x_max  range of x = sigma/d_mean it was fitted on
+  !> @param n_points   number of beds it was fitted to (`integer(c_int64_t)`); 0 when not known
+  !>                   (published functions)
+  !> @param ierr       `PB_OK`; `PB_ERR_NULL_POINTER` ("model"); `PB_ERR_INVALID_HANDLE`;
+  !>                   `PB_ERR_OUT_OF_RANGE` ("quantity"; the message quotes the C index,
+  !>                   quantity - 1)
+  subroutine pb_phi_model_quantity(model, quantity, holds, fit_model, n_params, x_min, x_max, &
+                                   n_points, ierr)
+    type(pb_phi_model), intent(in) :: model
+    integer(c_int32_t), intent(in) :: quantity
+    logical, intent(inout), optional :: holds
+    integer(c_int32_t), intent(inout), optional :: fit_model, n_params
+    real(c_double), intent(inout), optional :: x_min, x_max
+    integer(c_int64_t), intent(inout), optional :: n_points
+    integer(c_int32_t), intent(out) :: ierr
+    integer(c_int32_t) :: c_holds, c_model, c_params
+    real(c_double) :: c_min, c_max
+    integer(c_int64_t) :: c_points
+
+    ierr = c_pb_phi_model_quantity(model%ptr, c_index(quantity), c_holds, c_model, c_params, &
+                                   c_min, c_max, c_points)
+    if (ierr /= PB_OK) return
+    if (present(holds)) holds = c_holds /= 0
+    if (present(fit_model)) fit_model = c_model
+    if (present(n_params)) n_params = c_params
+    if (present(x_min)) x_min = c_min
+    if (present(x_max)) x_max = c_max
+    if (present(n_points)) n_points = c_points
+  end subroutine pb_phi_model_quantity
+
+  !> Parameters p1..pk of a quantity's function in Table 2's printed form, in the model's
+  !> variables: y = f(x; p) with x = sigma/d_mean and y = Q/d_mean^p [SI] (`pb_model_eval()`
+  !> evaluates it), and their covariance (NaN when the model has none). Both arrays are
+  !> optional (pass `ierr=` by keyword then); both are checked before either is written.
+  !> @param model       the model
+  !> @param quantity    1-based, a `PB_PHI_*` quantity the model holds
+  !> @param params      optional, size >= k (k from `pb_phi_model_quantity()`): receives
+  !>                    `params(1:k)`; elements beyond k are left alone, all of it on failure
+  !> @param covariance  optional, shape (m1, m2) with m1 >= k and m2 >= k: receives
+  !>                    `covariance(i, j)` = Cov(p_i, p_j) in (1:k, 1:k). C's row-major k x k
+  !>                    array is transposed here, so the first index is that of p_i (the matrix
+  !>                    is symmetric anyway); elements beyond are left alone, all on failure
+  !> @param ierr        `PB_OK`; `PB_ERR_NULL_POINTER` ("model"); `PB_ERR_INVALID_HANDLE`;
+  !>                    `PB_ERR_OUT_OF_RANGE` ("quantity" out of range, or a quantity the model
+  !>                    has no function for); `PB_ERR_BUFFER_TOO_SMALL` ("capacity": params
+  !>                    shorter than k; "covariance_capacity": fewer than k*k elements);
+  !>                    `PB_ERR_INVALID_ARGUMENT` (a covariance of k*k elements or more but an
+  !>                    extent below k: checked here after C, message cleared to "")
+  subroutine pb_phi_model_params(model, quantity, params, covariance, ierr)
+    type(pb_phi_model), intent(in) :: model
+    integer(c_int32_t), intent(in) :: quantity
+    real(c_double), intent(inout), optional :: params(:)
+    real(c_double), intent(inout), optional :: covariance(:, :)
+    integer(c_int32_t), intent(out) :: ierr
+    real(c_double), allocatable :: p_buffer(:), c_buffer(:)
+    integer(c_int32_t) :: q, k_max, k, p_capacity, c_capacity, holds, fit_model
+    real(c_double) :: x_min, x_max
+    integer(c_int64_t) :: n_points
+    integer :: stat
+
+    ! C writes k and k*k values, k unknown until the quantity is checked: buffers for the
+    ! largest k, copied to the caller's arrays once both are known to fit.
+    k_max = max_param_count()
+    allocate(p_buffer(k_max), c_buffer(k_max * k_max), stat=stat)
+    if (stat /= 0) then
+      ierr = PB_ERR_OUT_OF_MEMORY
+      return
+    end if
+    q = c_index(quantity)
+    p_capacity = 0
+    c_capacity = 0
+    if (present(params)) p_capacity = capacity32(min(size(params, kind=c_int64_t), &
+                                                     size(p_buffer, kind=c_int64_t)))
+    if (present(covariance)) c_capacity = capacity32(min(size(covariance, kind=c_int64_t), &
+                                                         size(c_buffer, kind=c_int64_t)))
+    if (present(params) .and. present(covariance)) then
+      ierr = c_pb_phi_model_params(model%ptr, q, p_capacity, p_buffer, c_capacity, c_buffer)
+    else if (present(params)) then
+      ierr = c_pb_phi_model_params(model%ptr, q, p_capacity, p_buffer, 0_c_int32_t)
+    else if (present(covariance)) then
+      ierr = c_pb_phi_model_params(model%ptr, q, 0_c_int32_t, covariance_capacity=c_capacity, &
+                                   covariance=c_buffer)
+    else
+      ierr = c_pb_phi_model_params(model%ptr, q, 0_c_int32_t, covariance_capacity=0_c_int32_t)
+    end if
+    if (ierr /= PB_OK) return
+    ierr = c_pb_phi_model_quantity(model%ptr, q, holds, fit_model, k, x_min, x_max, n_points)
+    if (ierr /= PB_OK) return
+    if (present(covariance)) then
+      if (size(covariance, 1) < k .or. size(covariance, 2) < k) then
+        call refuse(PB_ERR_INVALID_ARGUMENT, ierr)
+        return
+      end if
+      covariance(1:k, 1:k) = from_row_major(c_buffer, k)
+    end if
+    if (present(params)) params(1:k) = p_buffer(1:k)
+  end subroutine pb_phi_model_params
+
+  !> Every quantity at one distribution: `values(PB_PHI_POROSITY)`, `values(PB_PHI_S0_CARMAN)`,
+  !> ... = Q(d_mean, sigma) [SI] for every `PB_PHI_*` quantity (1-based; keys and units from
+  !> `pb_phi_quantity_key()` / `pb_phi_quantity_unit()`), NaN for those the model does not hold.
+  !> The optional arrays follow `values`, so pass `ierr=` by keyword when one is left out.
+  !> @param model        the model
+  !> @param d_mean       mean diameter of the distribution [m], finite and > 0
+  !> @param sigma        standard deviation [m], finite and >= 0
+  !> @param flags        0, or `PB_PHI_EXTRAPOLATE` (see the range policy above)
+  !> @param values       size >= `PB_PHI_COUNT`; receives the values; unchanged on failure
+  !> @param sd           optional, size >= `PB_PHI_COUNT`: each value's 1-sd uncertainty from its
+  !>                     fit (delta method, sqrt(g^T C g); NaN without covariance)
+  !> @param value_flags  optional, size >= `PB_PHI_COUNT`: the `PB_PHI_VALUE_*` bits of each
+  !>                     quantity (`PB_PHI_VALUE_ABSENT`, `PB_PHI_VALUE_EXTRAPOLATED`,
+  !>                     `PB_PHI_VALUE_NO_UNCERTAINTY`; test them with `iand`)
+  !> @param ierr         `PB_OK`; `PB_ERR_NULL_POINTER` ("model"); `PB_ERR_INVALID_HANDLE`;
+  !>                     `PB_ERR_OUT_OF_RANGE` ("flags", "d_mean" <= 0, "sigma" < 0, or sigma/
+  !>                     d_mean outside a function's fitted range without `PB_PHI_EXTRAPOLATE`:
+  !>                     the message gives the range in x and in sigma at this d_mean);
+  !>                     `PB_ERR_INVALID_ARGUMENT` (NaN/Inf); `PB_ERR_BUFFER_TOO_SMALL`
+  !>                     ("capacity": the smallest array given is shorter than `PB_PHI_COUNT`);
+  !>                     `PB_ERR_NUMERICAL`
+  subroutine pb_phi_model_eval(model, d_mean, sigma, flags, values, sd, value_flags, ierr)
+    type(pb_phi_model), intent(in) :: model
+    real(c_double), intent(in) :: d_mean, sigma
+    integer(c_int32_t), intent(in) :: flags
+    real(c_double), intent(inout) :: values(:)
+    real(c_double), intent(inout), optional :: sd(:)
+    integer(c_int32_t), intent(inout), optional :: value_flags(:)
+    integer(c_int32_t), intent(out) :: ierr
+    integer(c_int64_t) :: capacity
+    real(c_double) :: empty(1)
+
+    ! One capacity for every array: the smallest one given.
+    capacity = size(values, kind=c_int64_t)
+    if (present(sd)) capacity = min(capacity, size(sd, kind=c_int64_t))
+    if (present(value_flags)) capacity = min(capacity, size(value_flags, kind=c_int64_t))
+    ! Arrays that are absent are passed as NULL (not wanted); C checks the capacity before it
+    ! writes anything.
+    if (size(values) > 0) then
+      ierr = c_pb_phi_model_eval(model%ptr, d_mean, sigma, flags, capacity32(capacity), values, &
+                                 sd, value_flags)
+    else
+      empty = 0
+      ierr = c_pb_phi_model_eval(model%ptr, d_mean, sigma, flags, 0_c_int32_t, empty, sd, &
+                                 value_flags)
+    end if
+  end subroutine pb_phi_model_eval
+
+  !> `pb_closure_runtime()` straight from a model: everything a CFD code needs for a packed-bed
+  !> zone of the distribution (d_mean, sigma), `values(PB_CLOSURE_A)`, `values(PB_CLOSURE_D)`,
+  !> ... for every `PB_CLOSURE_*` index (1-based), with porosity = the model's porosity(sigma),
+  !> S0 = its S0_carman(sigma), d32 = 6/S0 and, for `PB_LAW_KOZENY_CARMAN_PAPER`, tau = its
+  !> tau(sigma). The network-calibrated laws (`PB_LAW_NETWORK_ERGUN`, ...) take A = 1/K(sigma)
+  !> from the model's pore-network permeability and B from the named inertial law.
+  !> @param model        the model
+  !> @param law          a `PB_LAW_*` value (0..7)
+  !> @param d_mean       mean diameter [m], finite and > 0
+  !> @param sigma        standard deviation [m], finite and >= 0
+  !> @param flags        0, or `PB_PHI_EXTRAPOLATE`
+  !> @param mu, rho      viscosity [Pa s] > 0, density [kg/m^3] > 0
+  !> @param velocity     superficial velocity [m/s], finite
+  !> @param values       size >= `PB_CLOSURE_COUNT`; its size is the capacity; unchanged on
+  !>                     failure
+  !> @param value_flags  optional: `PB_PHI_VALUE_EXTRAPOLATED` when a function used was evaluated
+  !>                     outside its range (with `PB_PHI_EXTRAPOLATE`), else 0 (`intent(inout)`:
+  !>                     unchanged on failure; pass `ierr=` by keyword when it is left out)
+  !> @param ierr         `PB_OK`; `PB_ERR_NULL_POINTER` ("model"); `PB_ERR_INVALID_HANDLE`;
+  !>                     `PB_ERR_OUT_OF_RANGE` ("law", "flags", "mu", "rho", "d_mean", "sigma";
+  !>                     sigma/d_mean outside a needed range without `PB_PHI_EXTRAPOLATE`; the
+  !>                     model's values outside the law's domain there); `PB_ERR_INVALID_ARGUMENT`
+  !>                     (NaN/Inf); `PB_ERR_UNSUPPORTED` (the model lacks a function the law
+  !>                     needs, e.g. K for a network law from paper-A, the porosity from paper-B);
+  !>                     `PB_ERR_BUFFER_TOO_SMALL` ("capacity"); `PB_ERR_NUMERICAL`
+  subroutine pb_phi_model_closure(model, law, d_mean, sigma, flags, mu, rho, velocity, values, &
+                                  value_flags, ierr)
+    type(pb_phi_model), intent(in) :: model
+    integer(c_int32_t), intent(in) :: law
+    real(c_double), intent(in) :: d_mean, sigma
+    integer(c_int32_t), intent(in) :: flags
+    real(c_double), intent(in) :: mu, rho, velocity
+    real(c_double), intent(inout) :: values(:)
+    integer(c_int32_t), intent(inout), optional :: value_flags
+    integer(c_int32_t), intent(out) :: ierr
+    integer(c_int32_t) :: c_flags
+    real(c_double) :: empty(1)
+
+    c_flags = 0
+    if (size(values) > 0) then
+      ierr = c_pb_phi_model_closure(model%ptr, law, d_mean, sigma, flags, mu, rho, velocity, &
+                                    capacity32(size(values, kind=c_int64_t)), values, c_flags)
+    else
+      empty = 0
+      ierr = c_pb_phi_model_closure(model%ptr, law, d_mean, sigma, flags, mu, rho, velocity, &
+                                    0_c_int32_t, empty, c_flags)
+    end if
+    if (ierr == PB_OK .and. present(value_flags)) value_flags = c_flags
+  end subroutine pb_phi_model_closure
+
+  !> The closure of many cells at once, each with its own distribution: for cell i,
+  !> OpenFOAM's DarcyForchheimer d(i) = A [1/m^2], f(i) = 2B [1/m] and porosity(i) of the
+  !> distribution (d_mean(i), sigma(i)), exactly as `pb_phi_model_closure()` gives them, n =
+  !> size(d_mean) cells, 0..10^9. Thread-safe on one shared model (call it from every thread of
+  !> a solver on its own cells); the same inputs give the same bits whatever the threads. The
+  !> outputs are optional, but at least one must be given (pass `ierr=` by keyword then); each
+  !> one given receives elements 1..n (elements beyond are left alone).
+  !> @param model       the model
+  !> @param law         a `PB_LAW_*` value
+  !> @param d_mean      n mean diameters [m], finite and > 0
+  !> @param sigma       n standard deviations [m], finite and >= 0 (size(sigma) = size(d_mean))
+  !> @param flags       0, or `PB_PHI_EXTRAPOLATE`
+  !> @param d, f, porosity  optional, size >= n: the OpenFOAM d [1/m^2], f [1/m] and the
+  !>                    porosity [1] of each cell
+  !> @param cell_flags  optional, size >= n: the `PB_PHI_VALUE_EXTRAPOLATED` and
+  !>                    `PB_PHI_VALUE_INVALID` bits of each cell
+  !> @param ierr        `PB_OK`; `PB_ERR_NULL_POINTER` ("model"; no output array given, for
+  !>                    n > 0); `PB_ERR_INVALID_HANDLE`; `PB_ERR_OUT_OF_RANGE` ("law", "flags",
+  !>                    "sigma[i]" < 0, or "cell i" outside the fitted range without
+  !>                    `PB_PHI_EXTRAPOLATE`; cells 0-based as in C) and `PB_ERR_INVALID_ARGUMENT`
+  !>                    ("d_mean[i]", "sigma[i]" NaN/Inf): the first bad cell is named and
+  !>                    nothing is written. With `PB_PHI_EXTRAPOLATE`, a cell whose extrapolated
+  !>                    values leave the law's domain gets NaN and `PB_PHI_VALUE_INVALID`, and the
+  !>                    call returns `PB_ERR_OUT_OF_RANGE` naming the first such cell with the
+  !>                    other cells written (so that a solver sees which cells failed).
+  !>                    Checked here without calling C (message cleared to ""):
+  !>                    `PB_ERR_INVALID_ARGUMENT` (size(sigma) /= size(d_mean)) and
+  !>                    `PB_ERR_BUFFER_TOO_SMALL` (an output array shorter than n)
+  subroutine pb_phi_model_closure_cells(model, law, d_mean, sigma, flags, d, f, porosity, &
+                                        cell_flags, ierr)
+    type(pb_phi_model), intent(in) :: model
+    integer(c_int32_t), intent(in) :: law
+    real(c_double), intent(in) :: d_mean(:), sigma(:)
+    integer(c_int32_t), intent(in) :: flags
+    real(c_double), intent(inout), optional :: d(:), f(:), porosity(:)
+    integer(c_int32_t), intent(inout), optional :: cell_flags(:)
+    integer(c_int32_t), intent(out) :: ierr
+    integer(c_int64_t) :: n
+    logical :: short
+    real(c_double) :: empty(1)
+
+    n = size(d_mean, kind=c_int64_t)
+    if (size(sigma, kind=c_int64_t) /= n) then
+      call refuse(PB_ERR_INVALID_ARGUMENT, ierr)
+      return
+    end if
+    ! C takes no capacity for the outputs: each one given must hold the n cells.
+    short = .false.
+    if (present(d)) short = short .or. size(d, kind=c_int64_t) < n
+    if (present(f)) short = short .or. size(f, kind=c_int64_t) < n
+    if (present(porosity)) short = short .or. size(porosity, kind=c_int64_t) < n
+    if (present(cell_flags)) short = short .or. size(cell_flags, kind=c_int64_t) < n
+    if (short) then
+      call refuse(PB_ERR_BUFFER_TOO_SMALL, ierr)
+      return
+    end if
+    ! Arrays that are absent are passed as NULL (not wanted).
+    if (n > 0) then
+      ierr = c_pb_phi_model_closure_cells(model%ptr, law, n, d_mean, sigma, flags, d, f, &
+                                          porosity, cell_flags)
+    else
+      ! Never hand C a NULL input array (with n = 0 nothing is read or written).
+      empty = 0
+      ierr = c_pb_phi_model_closure_cells(model%ptr, law, 0_c_int64_t, empty, empty, flags, d, &
+                                          f, porosity, cell_flags)
+    end if
+  end subroutine pb_phi_model_closure_cells
+
+  !> A new, empty model (a builder): add functions with `pb_phi_model_add_fit()` or
+  !> `pb_phi_model_add_function()`, the setup and text with `pb_phi_model_set_setup()` and
+  !> `pb_phi_model_set_text()`, and write it with `pb_phi_model_write()`.
+  !> @param d_mean  the reference mean diameter [m] (finite, > 0) of the beds the functions
+  !>                describe: it makes them dimensionless, and is the setup's d_mean
+  !> @param model   receives the model; unset on failure; release with `pb_phi_model_destroy()`
+  !> @param ierr    `PB_OK`; `PB_ERR_OUT_OF_RANGE` ("d_mean" <= 0); `PB_ERR_INVALID_ARGUMENT`
+  !>                (NaN/Inf)
+  subroutine pb_phi_model_create(d_mean, model, ierr)
+    real(c_double), intent(in) :: d_mean
+    type(pb_phi_model), intent(out) :: model
+    integer(c_int32_t), intent(out) :: ierr
+    type(c_ptr) :: handle
+
+    handle = c_null_ptr
+    ierr = c_pb_phi_model_create(d_mean, handle)
+    if (ierr == PB_OK) model%ptr = handle
+  end subroutine pb_phi_model_create
+
+  !> Set a text field of a model (builder).
+  !> @param model  the model
+  !> @param field  a `PB_PHI_FIELD_*` value other than `PB_PHI_FIELD_ORIGIN` (read-only)
+  !> @param value  UTF-8, at most 4096 bytes, no control characters; "" clears the field;
+  !>               `PB_PHI_FIELD_SOURCE_SHA256` takes "" or 64 hexadecimal digits. Trailing
+  !>               blanks are ignored
+  !> @param ierr   `PB_OK`; `PB_ERR_NULL_POINTER` ("model"); `PB_ERR_INVALID_HANDLE`;
+  !>               `PB_ERR_OUT_OF_RANGE` ("field", `PB_PHI_FIELD_ORIGIN`; a value above 4096
+  !>               bytes); `PB_ERR_INVALID_ARGUMENT` (a control character, a SHA-256 that is not
+  !>               64 hexadecimal digits; a value containing `c_null_char`: checked here,
+  !>               message ""); the model is unchanged on failure
+  subroutine pb_phi_model_set_text(model, field, value, ierr)
+    type(pb_phi_model), intent(in) :: model
+    integer(c_int32_t), intent(in) :: field
+    character(len=*), intent(in) :: value
+    integer(c_int32_t), intent(out) :: ierr
+
+    if (index(value, c_null_char) > 0) then
+      call refuse(PB_ERR_INVALID_ARGUMENT, ierr)
+      return
+    end if
+    ierr = c_pb_phi_model_set_text(model%ptr, field, trim(value) // c_null_char)
+  end subroutine pb_phi_model_set_text
+
+  !> Set one setup value of a model (builder).
+  !> @param model  the model
+  !> @param index  1-based, a `PB_PHI_SETUP_*` index other than `PB_PHI_SETUP_D_MEAN` (fixed by
+  !>               `pb_phi_model_create()`)
+  !> @param value  NaN clears it; otherwise the porosity and the expansion factor in (0, 1), the
+  !>               counts whole numbers >= 1
+  !> @param ierr   `PB_OK`; `PB_ERR_NULL_POINTER` ("model"); `PB_ERR_INVALID_HANDLE`;
+  !>               `PB_ERR_OUT_OF_RANGE` ("index", the message quoting the C index, index - 1;
+  !>               `PB_PHI_SETUP_D_MEAN`; a value out of its range); the model is unchanged on
+  !>               failure
+  subroutine pb_phi_model_set_setup(model, index, value, ierr)
+    type(pb_phi_model), intent(in) :: model
+    integer(c_int32_t), intent(in) :: index
+    real(c_double), intent(in) :: value
+    integer(c_int32_t), intent(out) :: ierr
+
+    ierr = c_pb_phi_model_set_setup(model%ptr, c_index(index), value)
+  end subroutine pb_phi_model_set_setup
+
+  !> Add (or replace) a quantity's function from a fit (builder): model `fit_model` of `fit`,
+  !> kept exactly as fitted (its internal parameters and covariance), so the model gives
+  !> `pb_fit_eval()`'s values. The fit's x must be sigma in units of `x_unit` metres (1e-3 when
+  !> x is sigma in mm) and its y the quantity in SI units at the model's d_mean; the fitted
+  !> range is that of the fit's x.
+  !> @param model      the model
+  !> @param quantity   1-based, a `PB_PHI_*` quantity
+  !> @param fit        the fit
+  !> @param fit_model  1..6, or `PB_MODEL_BEST` (the one AIC selected)
+  !> @param x_unit     the unit of the fit's x [m], finite and > 0
+  !> @param ierr       `PB_OK`; `PB_ERR_NULL_POINTER` ("model", "fit");
+  !>                   `PB_ERR_INVALID_HANDLE`; `PB_ERR_OUT_OF_RANGE` ("quantity", "fit_model",
+  !>                   "x_unit", a model that was not fitted or is degenerate);
+  !>                   `PB_ERR_NOT_CONVERGED` (`PB_MODEL_BEST` when no model converged);
+  !>                   `PB_ERR_INVALID_ARGUMENT` (NaN/Inf); `PB_ERR_NUMERICAL`
+  subroutine pb_phi_model_add_fit(model, quantity, fit, fit_model, x_unit, ierr)
+    type(pb_phi_model), intent(in) :: model
+    integer(c_int32_t), intent(in) :: quantity
+    type(pb_fit), intent(in) :: fit
+    integer(c_int32_t), intent(in) :: fit_model
+    real(c_double), intent(in) :: x_unit
+    integer(c_int32_t), intent(out) :: ierr
+
+    ierr = c_pb_phi_model_add_fit(model%ptr, c_index(quantity), fit%ptr, fit_model, x_unit)
+  end subroutine pb_phi_model_add_fit
+
+  !> Add (or replace) a quantity's function from printed parameters (builder), e.g. a published
+  !> function: y = f(x; params) with x = sigma / x_unit (sigma in mm for x_unit = 1e-3) and y
+  !> the quantity in SI units at the model's d_mean. The optional `covariance` follows
+  !> `n_points`, so pass `ierr=` by keyword when it is left out.
+  !> @param model       the model
+  !> @param quantity    1-based, a `PB_PHI_*` quantity
+  !> @param fit_model   the Table 2 model, 1..6
+  !> @param params      exactly `pb_model_param_count(fit_model)` finite values (n_params =
+  !>                    size(params); M4/M5: a line, p3 = 0, is not accepted)
+  !> @param x_unit      the unit of x [m], finite and > 0
+  !> @param x_min, x_max  the range of x it holds on, x_min <= x_max, x_min > 0 for M5/M6
+  !> @param n_points    number of points it was fitted to, 0 when not known
+  !>                    (`integer(c_int64_t)`)
+  !> @param covariance  optional, shape (k, k), k = size(params): `covariance(i, j)` =
+  !>                    Cov(p_i, p_j), symmetric positive definite (transposed here into C's
+  !>                    row-major order); absent: unknown (uncertainties NaN)
+  !> @param ierr        `PB_OK`; `PB_ERR_NULL_POINTER` ("model"); `PB_ERR_INVALID_HANDLE`;
+  !>                    `PB_ERR_OUT_OF_RANGE` ("quantity", "fit_model", "n_params", "x_unit",
+  !>                    "x_min", "n_points"); `PB_ERR_INVALID_ARGUMENT` (NaN/Inf, p3 = 0 for
+  !>                    M4/M5, a covariance that is not symmetric positive definite; a
+  !>                    covariance whose shape is not (k, k): checked here, message "");
+  !>                    `PB_ERR_NUMERICAL`
+  subroutine pb_phi_model_add_function(model, quantity, fit_model, params, x_unit, x_min, &
+                                       x_max, n_points, covariance, ierr)
+    type(pb_phi_model), intent(in) :: model
+    integer(c_int32_t), intent(in) :: quantity, fit_model
+    real(c_double), intent(in) :: params(:)
+    real(c_double), intent(in) :: x_unit, x_min, x_max
+    integer(c_int64_t), intent(in) :: n_points
+    real(c_double), intent(in), optional :: covariance(:, :)
+    integer(c_int32_t), intent(out) :: ierr
+    real(c_double), allocatable :: row_major(:)
+    real(c_double) :: empty(1)
+    integer :: k, stat
+
+    k = size(params)
+    if (present(covariance)) then
+      if (size(covariance, 1) /= k .or. size(covariance, 2) /= k) then
+        call refuse(PB_ERR_INVALID_ARGUMENT, ierr)
+        return
+      end if
+    end if
+    empty = 0
+    if (k == 0) then
+      ! Never hand C a NULL array: with n_params = 0 it reports "n_params" (or the model).
+      ierr = c_pb_phi_model_add_function(model%ptr, c_index(quantity), fit_model, 0_c_int32_t, &
+                                         empty, x_unit=x_unit, x_min=x_min, x_max=x_max, &
+                                         n_points=n_points)
+    else if (present(covariance)) then
+      ! C reads the k x k covariance row-major: [i][j] = covariance(i + 1, j + 1).
+      allocate(row_major(k * k), stat=stat)
+      if (stat /= 0) then
+        ierr = PB_ERR_OUT_OF_MEMORY
+        return
+      end if
+      row_major = reshape(transpose(covariance), [k * k])
+      ierr = c_pb_phi_model_add_function(model%ptr, c_index(quantity), fit_model, &
+                                         capacity32(int(k, c_int64_t)), params, row_major, &
+                                         x_unit, x_min, x_max, n_points)
+    else
+      ierr = c_pb_phi_model_add_function(model%ptr, c_index(quantity), fit_model, &
+                                         capacity32(int(k, c_int64_t)), params, x_unit=x_unit, &
+                                         x_min=x_min, x_max=x_max, n_points=n_points)
+    end if
+  end subroutine pb_phi_model_add_function
+
+  !> Write a model as JSON in the current format_version; the file is written under a
+  !> temporary name and renamed, so it is never left half-written, and reads back bit for bit
+  !> with `pb_phi_model_load()`.
+  !> @param model  the model
+  !> @param path   file name; trailing blanks are ignored
+  !> @param ierr   `PB_OK`; `PB_ERR_NULL_POINTER` ("model"); `PB_ERR_INVALID_HANDLE`;
+  !>               `PB_ERR_OUT_OF_RANGE` (a model without functions); `PB_ERR_IO` (cannot
+  !>               write; the message quotes the path); `PB_ERR_INVALID_ARGUMENT` ("path"
+  !>               empty; a path containing `c_null_char`: checked here, message "")
+  subroutine pb_phi_model_write(model, path, ierr)
+    type(pb_phi_model), intent(in) :: model
+    character(len=*), intent(in) :: path
+    integer(c_int32_t), intent(out) :: ierr
+
+    call write_to_path(c_pb_phi_model_write, model%ptr, path, ierr)
+  end subroutine pb_phi_model_write
+
+  !> Number of quantities a model can hold in the running library (== `PB_PHI_COUNT`).
+  function pb_phi_quantity_count() result(n)
+    integer(c_int32_t) :: n
+    n = c_pb_phi_quantity_count()
+  end function pb_phi_quantity_count
+
+  !> Key of a quantity (the model file's key), e.g. "S0_carman" for `PB_PHI_S0_CARMAN`.
+  !> @param index  1-based, a `PB_PHI_*` quantity (1..`pb_phi_quantity_count()`)
+  !> @return       the key, or "" if `index` is out of range
+  function pb_phi_quantity_key(index) result(str)
+    integer(c_int32_t), intent(in) :: index
+    character(len=:), allocatable :: str
+    str = pb_c_string(c_pb_phi_quantity_key(c_index(index)))
+  end function pb_phi_quantity_key
+
+  !> SI unit of a quantity, e.g. "1/m" for `PB_PHI_S0_CARMAN`, "1" for a dimensionless one.
+  !> @param index  1-based, a `PB_PHI_*` quantity
+  !> @return       the unit, or "" if `index` is out of range
+  function pb_phi_quantity_unit(index) result(str)
+    integer(c_int32_t), intent(in) :: index
+    character(len=:), allocatable :: str
+    str = pb_c_string(c_pb_phi_quantity_unit(c_index(index)))
+  end function pb_phi_quantity_unit
+
+  !> Length power p of a quantity's dimension (its value scales as d_mean^p): -1 for 1/m, 2 for
+  !> m^2, 0 for a dimensionless one.
+  !> @param index  1-based, a `PB_PHI_*` quantity
+  !> @param power  receives p (`intent(inout)`: unchanged on failure)
+  !> @param ierr   `PB_OK`, or `PB_ERR_OUT_OF_RANGE` ("quantity"; the message quotes the C index,
+  !>               index - 1)
+  subroutine pb_phi_quantity_length_power(index, power, ierr)
+    integer(c_int32_t), intent(in) :: index
+    integer(c_int32_t), intent(inout) :: power
+    integer(c_int32_t), intent(out) :: ierr
+    integer(c_int32_t) :: c_power
+
+    ierr = c_pb_phi_quantity_length_power(c_index(index), c_power)
+    if (ierr == PB_OK) power = c_power
+  end subroutine pb_phi_quantity_length_power
+
+  !> Number of setup values in the running library (== `PB_PHI_SETUP_COUNT`).
+  function pb_phi_setup_value_count() result(n)
+    integer(c_int32_t) :: n
+    n = c_pb_phi_setup_value_count()
+  end function pb_phi_setup_value_count
+
+  !> Key of a setup value, e.g. "d_mean" for `PB_PHI_SETUP_D_MEAN`.
+  !> @param index  1-based, a `PB_PHI_SETUP_*` index (1..`pb_phi_setup_value_count()`)
+  !> @return       the key, or "" if `index` is out of range
+  function pb_phi_setup_key(index) result(str)
+    integer(c_int32_t), intent(in) :: index
+    character(len=:), allocatable :: str
+    str = pb_c_string(c_pb_phi_setup_key(c_index(index)))
+  end function pb_phi_setup_key
+
+  !> SI unit of a setup value, e.g. "m" for `PB_PHI_SETUP_D_MEAN`.
+  !> @param index  1-based, a `PB_PHI_SETUP_*` index
+  !> @return       the unit, or "" if `index` is out of range
+  function pb_phi_setup_unit(index) result(str)
+    integer(c_int32_t), intent(in) :: index
+    character(len=:), allocatable :: str
+    str = pb_c_string(c_pb_phi_setup_unit(c_index(index)))
+  end function pb_phi_setup_unit
+
+  ! =======================================================================================
   ! Private helpers
   ! =======================================================================================
 
@@ -4415,6 +5457,32 @@ contains
     end if
     start = (int(i, c_int64_t) - 1) + int(nx, c_int64_t) * (int(j, c_int64_t) - 1)
   end subroutine polyline_start
+
+  ! The largest number of parameters of a Table 2 model (models 1, 2, ... until
+  ! pb_model_param_count() gives 0): the size of the buffers pb_fit_covariance() and
+  ! pb_phi_model_params() hand C before the model, hence k, is known.
+  function max_param_count() result(k_max)
+    integer(c_int32_t) :: k_max
+    integer(c_int32_t) :: model, k
+
+    k_max = 1
+    model = 1
+    do
+      k = c_pb_model_param_count(model)
+      if (k <= 0) exit
+      k_max = max(k_max, k)
+      model = model + 1
+    end do
+  end function max_param_count
+
+  ! The k x k matrix C wrote row-major into c_matrix(1:k*k) as a Fortran array whose element
+  ! (i, j) is C's [i - 1][j - 1] (a transpose of the column-major reading of the same memory).
+  pure function from_row_major(c_matrix, k) result(a)
+    real(c_double), intent(in) :: c_matrix(:)
+    integer(c_int32_t), intent(in) :: k
+    real(c_double) :: a(k, k)
+    a = transpose(reshape(c_matrix(1:k * k), [k, k]))
+  end function from_row_major
 
   ! An array size as an int32_t capacity (sizes above 2^31 - 1 are clamped; C only compares
   ! the capacity with what it needs).

@@ -1,7 +1,9 @@
 # Fortran examples: direct properties of the paper's Gaussian bed (direct.f90, test
-# example_fortran), a 1D Darcy-Forchheimer column whose packed-bed closure comes from
-# pb_closure_runtime at run time (darcy_forchheimer_1d.f90, test
-# example_fortran_darcy_forchheimer), a 500-sphere bed packed by the Radius Expansion Method
+# example_fortran), a 1D Darcy-Forchheimer column whose packed-bed closure comes from porebed at
+# run time - pb_closure_runtime for a uniform bed, a Phi model (a model.json given as its
+# argument, else the built-in paper-A) through pb_phi_model_closure_cells for a layered and a
+# graded segregated bed (darcy_forchheimer_1d.f90, test example_fortran_darcy_forchheimer),
+# a 500-sphere bed packed by the Radius Expansion Method
 # with its report and indirect properties (generate_bed.f90, test example_fortran_generate_bed),
 # the geometric tortuosity of such a bed by the Path Tracking Method on a 100 x 100 grid
 # (tortuosity.f90, test example_fortran_tortuosity), and the permeability of a jittered simple

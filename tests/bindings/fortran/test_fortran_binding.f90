@@ -12,12 +12,18 @@
 ! planes, the three files, a cancelling progress callback), the permeability from the pore
 ! network (a perturbed 6 x 6 x 8 lattice in the box tangent to it: K against Ergun, the porosity,
 ! the shortest-path tau map, pores and throats against the summary, one thread against two, the
-! VTK file), the log callback, and a matrix of bad inputs: each must return
+! VTK file), the Phi models (the built-in paper-A at d_mean = 6.072 mm against the paper's
+! Eqs. 11, 19, 20 and its closures against the laws at them, paper-B's refused Ergun closure, a
+! model built from fits of sigma in mm written, read back and compared with pb_fit_eval, its
+! parameters and covariance against pb_fit_params and pb_fit_covariance, printed functions with
+! a covariance against the delta method, many cells against one cell bit for bit, extrapolation
+! flags, a hand-written file), the log callback, and a matrix of bad inputs: each must return
 ! the documented status, leave a message naming the argument, reach the log callback once at
 ! PB_LOG_ERROR, and leave the program running with previously created handles still usable
 ! (checked after every row). The matrix covers every public procedure that can fail: NULL
 ! (unset) handles, arrays too short or of the wrong shape, negative, zero, NaN and +-Inf values,
-! out-of-range enums and indices, bad option keys and values, bad paths, the memory limit, and
+! out-of-range enums and indices, bad option keys and values, bad paths, malformed, truncated and
+! newer-format model files, the memory limit, and
 ! destroyed handles (first probed in a child process, this program run with
 ! --destroyed-handles-probe, so that a crash there is reported instead of ending the run).
 ! Stops with `error stop` only when a check failed (after running every check).
@@ -85,7 +91,8 @@ end module porebed_test_support
 program test_fortran_binding
   use, intrinsic :: iso_c_binding, only: c_double, c_int32_t, c_int64_t, c_null_ptr, c_loc, &
                                          c_associated
-  use, intrinsic :: ieee_arithmetic, only: ieee_value, ieee_quiet_nan, ieee_positive_inf
+  use, intrinsic :: ieee_arithmetic, only: ieee_value, ieee_quiet_nan, ieee_positive_inf, &
+                                            ieee_is_nan
   use, intrinsic :: iso_fortran_env, only: error_unit
   use porebed
   use porebed_test_support
@@ -107,7 +114,7 @@ program test_fortran_binding
   integer(c_int64_t), parameter :: bed_n = 300
 
   integer :: n_failures = 0, n_cases = 0, errors_before = 0, n_psd_cases = 0, n_fit_cases = 0
-  integer :: n_bed_cases = 0, n_ptm_cases = 0, n_pore_cases = 0, n_limit_cases = 0
+  integer :: n_bed_cases = 0, n_ptm_cases = 0, n_pore_cases = 0, n_phi_cases = 0, n_limit_cases = 0
   integer :: n_destroyed_cases = 0, n_crashes = 0
   ! The destroyed-handle rows run first in a child process given this argument (`probing`: the
   ! calls are made, nothing is checked), see run_destroyed_handle_rows().
@@ -138,6 +145,11 @@ program test_fortran_binding
   type(pb_bed) :: porelatticebed
   type(pb_pore_options) :: goodporeopts, unsetporeopts
   type(pb_pore_result) :: goodpore, badpore, unsetpore
+  ! The Phi model tests: the built-in paper-A (kept for the matrix), a builder model with one
+  ! function (a failed builder call must leave it so), what a failed create or load must leave
+  ! unset, and an unset handle.
+  type(pb_phi_model) :: goodphi, goodbuilder, badphi, unsetphi
+  integer(c_int32_t) :: ref_phi_quantities = -1
   character(len=:), allocatable :: tmp_prefix  ! prefix of this run's temporary files
   real(c_double) :: nan, inf
   real(c_double) :: ref_vs           ! solid volume of `good` at the paper's parameters
@@ -163,6 +175,7 @@ program test_fortran_binding
   call test_beds_and_rem()
   call test_tortuosity()
   call test_permeability()
+  call test_phi_model()
   call test_log_callback()
   call snapshot_survivors()
   call test_bad_inputs()
@@ -175,11 +188,14 @@ program test_fortran_binding
   n_ptm_cases = n_cases - n_psd_cases - n_fit_cases - n_bed_cases
   call test_bad_pore_inputs()
   n_pore_cases = n_cases - n_psd_cases - n_fit_cases - n_bed_cases - n_ptm_cases
+  call test_bad_phi_inputs()
+  n_phi_cases = n_cases - n_psd_cases - n_fit_cases - n_bed_cases - n_ptm_cases - n_pore_cases
   call test_bad_limit_inputs()
-  n_limit_cases = n_cases - n_psd_cases - n_fit_cases - n_bed_cases - n_ptm_cases - n_pore_cases
+  n_limit_cases = n_cases - n_psd_cases - n_fit_cases - n_bed_cases - n_ptm_cases - &
+                  n_pore_cases - n_phi_cases
   call run_destroyed_handle_rows()
   n_destroyed_cases = n_cases - n_psd_cases - n_fit_cases - n_bed_cases - n_ptm_cases - &
-                      n_pore_cases - n_limit_cases
+                      n_pore_cases - n_phi_cases - n_limit_cases
 
   if (allocated(tmp_prefix)) deallocate(tmp_prefix)  ! main-program data is never freed implicitly
   call pb_psd_destroy(good)
@@ -215,13 +231,18 @@ program test_fortran_binding
   call check(.not. c_associated(goodporeopts%ptr), 'pb_pore_options_destroy resets the handle')
   call pb_pore_options_destroy(unsetporeopts)
   call pb_bed_destroy(porelatticebed)
+  call pb_phi_model_destroy(goodphi)
+  call check(.not. c_associated(goodphi%ptr), 'pb_phi_model_destroy resets the handle')
+  call pb_phi_model_destroy(goodphi)  ! unset now: ignored
+  call pb_phi_model_destroy(goodbuilder)
+  call pb_phi_model_destroy(unsetphi)
 
-  write(*, '(a, i0, a, i0, a, i0, a, i0, a, i0, a, i0, a, i0, a, i0, a, i0, a)') &
+  write(*, '(a, i0, a, i0, a, i0, a, i0, a, i0, a, i0, a, i0, a, i0, a, i0, a, i0, a)') &
     'fortran bad-input matrix: ', n_cases, ' cases (', n_psd_cases, &
     ' distributions and direct properties, ', n_fit_cases, ' fits and closures, ', n_bed_cases, &
     ' beds and REM, ', n_ptm_cases, ' tortuosity, ', n_pore_cases, ' permeability, ', &
-    n_limit_cases, ' memory limit, ', n_destroyed_cases, ' destroyed handles), ', n_crashes, &
-    ' crashes'
+    n_phi_cases, ' Phi models, ', n_limit_cases, ' memory limit, ', n_destroyed_cases, &
+    ' destroyed handles), ', n_crashes, ' crashes'
   if (n_failures > 0) then
     write(error_unit, '(i0, a)') n_failures, ' check(s) FAILED'
     error stop 1
@@ -301,6 +322,7 @@ contains
     call check(.not. c_associated(badopts%ptr), what // ': failed options left a handle set')
     call check(.not. c_associated(badptm%ptr), what // ': a failed grid left a result set')
     call check(.not. c_associated(badpore%ptr), what // ': a failed permeability left a result set')
+    call check(.not. c_associated(badphi%ptr), what // ': a failed Phi model call left a handle')
     call check_good_handle(what)
     call pb_clear_error()
     errors_before = logrec%errors
@@ -311,6 +333,8 @@ contains
     integer(c_int64_t) :: n_bins
     real(c_double) :: values(PB_DIRECT_COUNT), value
     integer(c_int32_t) :: status, best, nx
+    character(len=:), allocatable :: name
+    real(c_double) :: setup(PB_PHI_SETUP_COUNT)
 
     call pb_psd_info(good, n_bins=n_bins, ierr=status)
     call check(status == PB_OK .and. n_bins == n_f, what // ': good handle broken (info)')
@@ -337,6 +361,22 @@ contains
       nx = -1
       call pb_pore_result_info(goodpore, tau_nx=nx, ierr=status)
       call check(status == PB_OK .and. nx == pore_nx, what // ': good permeability result broken')
+    end if
+    if (c_associated(goodphi%ptr)) then
+      nx = -1
+      call pb_phi_model_info(goodphi, n_quantities=nx, ierr=status)
+      call check(status == PB_OK .and. nx == ref_phi_quantities, what // ': good Phi model broken')
+    end if
+    if (c_associated(goodbuilder%ptr)) then
+      nx = -1
+      call pb_phi_model_info(goodbuilder, n_quantities=nx, ierr=status)
+      call check(status == PB_OK .and. nx == 1, what // ': builder model changed (functions)')
+      call pb_phi_model_text(goodbuilder, PB_PHI_FIELD_NAME, name, status)
+      call check(status == PB_OK .and. name == 'builder', what // ': builder model changed (name)')
+      setup = -1
+      call pb_phi_model_get_setup(goodbuilder, setup, status)
+      call check(status == PB_OK .and. setup(PB_PHI_SETUP_SEEDS) == 3, &
+                 what // ': builder model changed (setup)')
     end if
     if (.not. survivors_ready) return
     ! the beds of the tortuosity and permeability tests, the options (a failed set changes
@@ -420,6 +460,7 @@ contains
     call check(.not. c_associated(badbed%ptr), what // ': left a bed handle')
     call check(.not. c_associated(badptm%ptr), what // ': left a result handle')
     call check(.not. c_associated(badpore%ptr), what // ': left a permeability result')
+    call check(.not. c_associated(badphi%ptr), what // ': left a Phi model')
     call check_good_handle(what)
     errors_before = logrec%errors
   end subroutine expect_refusal
@@ -1062,6 +1103,522 @@ contains
     call pb_tortuosity_correlation_range(1, porosity_max=pmax, ierr=ierr)
     call check(ierr == PB_OK .and. pmax == 1, 'pb_tortuosity_correlation_range(porosity_max=)')
   end subroutine test_closures
+
+  ! ---------------------------------------------------------------------------------------
+  ! Phi(sigma) at run time: Phi models
+  ! ---------------------------------------------------------------------------------------
+
+  ! The paper's Eqs. 11, 19 and 20 (set A) at sigma = s mm.
+  pure real(c_double) function eq11_porosity(s)
+    real(c_double), intent(in) :: s
+    eq11_porosity = 0.4124_c_double - 0.0005_c_double * s - 0.0013_c_double * s**2
+  end function eq11_porosity
+
+  pure real(c_double) function eq19_s0_carman(s)
+    real(c_double), intent(in) :: s
+    eq19_s0_carman = 1001 - 9.6_c_double * exp(2 * s)
+  end function eq19_s0_carman
+
+  pure real(c_double) function eq20_tau(s)
+    real(c_double), intent(in) :: s
+    eq20_tau = 1.208_c_double + 0.006_c_double * exp(1.54_c_double * s)
+  end function eq20_tau
+
+  ! A valid hand-written model file (printed parameters only, d_mean = 2 mm), as
+  ! tests/capi/test_phi_model_api.cpp's, for the reader rows to break one key at a time.
+  function hand_model_json() result(text)
+    character(len=:), allocatable :: text
+    text = '{"format": "porebed-phi-model", "format_version": 1, "name": "hand", ' // &
+           '"setup": {"d_mean": 0.002, "porosity": 0.4}, "quantities": {' // &
+           '"porosity": {"unit": "1", "length_power": 0, "model": "M2", ' // &
+           '"params": [0.41, -0.01, 0.02], ' // &
+           '"covariance": [[1e-6, 0, 0], [0, 1e-6, 0], [0, 0, 1e-6]], "range": [0.0, 0.2]}, ' // &
+           '"S0_carman": {"unit": "1/m", "length_power": -1, "model": "M4", ' // &
+           '"params": [6.1, -0.07, 9.6], "range": [0.0, 0.2]}}}'
+  end function hand_model_json
+
+  ! `text` with its first `old` replaced by `new`.
+  function replaced(text, old, new) result(out)
+    character(len=*), intent(in) :: text, old, new
+    character(len=:), allocatable :: out
+    integer :: at
+    at = index(text, old)
+    if (at == 0) then
+      out = text
+      call check(.false., 'replaced: "' // old // '" not in the text')
+    else
+      out = text(1:at - 1) // new // text(at + len(old):)
+    end if
+  end function replaced
+
+  ! Writes `text` to the file `path` (no line end added).
+  subroutine write_text_file(path, text)
+    character(len=*), intent(in) :: path, text
+    integer :: unit, ios
+    open(newunit=unit, file=path, status='replace', access='stream', form='unformatted', &
+         action='write', iostat=ios)
+    call check(ios == 0, 'cannot write ' // path)
+    if (ios /= 0) return
+    write(unit) text
+    close(unit)
+  end subroutine write_text_file
+
+  ! Synthetic data that look like a study's, at sigma = x mm (x = 0.0001, 0.05, ..., 1.15):
+  ! a porosity and an S0, each with a deterministic wiggle as noise.
+  subroutine study_like_data(x, y_porosity, y_s0)
+    real(c_double), intent(out) :: x(24), y_porosity(24), y_s0(24)
+    integer :: i
+    do i = 1, 24
+      x(i) = 0.05_c_double * (i - 1)
+      y_porosity(i) = (0.413_c_double - 0.004_c_double * x(i) + 0.006_c_double * x(i)**2) * &
+                      (1 + 2e-3_c_double * sin(37.0_c_double * i))
+      y_s0(i) = (1000 - 12 * exp(1.5_c_double * x(i))) * &
+                (1 + 2e-4_c_double * sin(11.0_c_double * i))
+    end do
+    x(1) = 0.0001_c_double
+  end subroutine study_like_data
+
+  subroutine test_phi_model()
+    real(c_double), parameter :: kd = 6.072e-3_c_double, kd_mm = 6.072_c_double
+    real(c_double), parameter :: mu = 1e-3_c_double, rho = 998.2_c_double, u = 0.01_c_double
+    real(c_double), parameter :: sigmas_mm(7) = [0.0001_c_double, 0.1_c_double, 0.35_c_double, &
+                                                 0.6_c_double, 0.85_c_double, 1.1_c_double, &
+                                                 1.15_c_double]
+    integer(c_int32_t), parameter :: laws(5) = [PB_LAW_ERGUN, PB_LAW_MACDONALD_SMOOTH, &
+                                                PB_LAW_MACDONALD_ROUGH, PB_LAW_KOZENY_CARMAN, &
+                                                PB_LAW_KOZENY_CARMAN_PAPER]
+    integer, parameter :: n = 40
+    type(pb_phi_model) :: paper_b, built, loaded, printed, hand
+    type(pb_fit) :: fit_phi, fit_s0
+    real(c_double) :: values(PB_PHI_COUNT), again(PB_PHI_COUNT), sd(PB_PHI_COUNT)
+    real(c_double) :: setup(PB_PHI_SETUP_COUNT), closure(PB_CLOSURE_COUNT), other(PB_CLOSURE_COUNT)
+    integer(c_int32_t) :: vflags(PB_PHI_COUNT), flag, version, nq, fit_model, k, power, i, j, il
+    real(c_double) :: s, phi, s0, tau, A, B, x_min, x_max, g(3), expected
+    real(c_double) :: x(24), y_phi(24), y_s0(24), fx(24), fy(24)
+    real(c_double) :: p(4), cov(4, 4), fp(3), fc(4, 4), se(3), scale(3), pc(3, 3), p_ref(3)
+    real(c_double) :: dm(n), sg(n), cd(n), cf(n), cp(n), strided(2, n), none(0)
+    integer(c_int32_t) :: cflags(n), nflags(0)
+    integer(c_int64_t) :: n_points
+    logical :: holds
+    character(len=:), allocatable :: text, path
+
+    ! --- keys, units and length powers
+    call check(pb_phi_quantity_count() == PB_PHI_COUNT, 'pb_phi_quantity_count = PB_PHI_COUNT')
+    call check(pb_phi_setup_value_count() == PB_PHI_SETUP_COUNT, &
+               'pb_phi_setup_value_count = PB_PHI_SETUP_COUNT')
+    call check(pb_phi_quantity_key(PB_PHI_POROSITY) == 'porosity', 'key of PB_PHI_POROSITY')
+    call check(pb_phi_quantity_key(PB_PHI_S0_CARMAN) == 'S0_carman', 'key of PB_PHI_S0_CARMAN')
+    call check(pb_phi_quantity_key(PB_PHI_KOZENY_PAPER_CONSTANT) == 'kozeny_paper_constant', &
+               'key of the last quantity')
+    call check(pb_phi_quantity_unit(PB_PHI_K) == 'm^2', 'unit of PB_PHI_K')
+    call check(pb_phi_quantity_unit(PB_PHI_S0_CARMAN) == '1/m', 'unit of PB_PHI_S0_CARMAN')
+    call check(pb_phi_setup_key(PB_PHI_SETUP_D_MEAN) == 'd_mean', 'key of PB_PHI_SETUP_D_MEAN')
+    call check(pb_phi_setup_unit(PB_PHI_SETUP_D_MEAN) == 'm', 'unit of PB_PHI_SETUP_D_MEAN')
+    call check(pb_phi_setup_key(PB_PHI_SETUP_BEDS) == 'beds', 'key of PB_PHI_SETUP_BEDS')
+    do i = 1, PB_PHI_COUNT
+      power = -99
+      call pb_phi_quantity_length_power(i, power, ierr)
+      call check(ierr == PB_OK .and. power >= -1 .and. power <= 3, 'length power of ' // &
+                 pb_phi_quantity_key(i))
+    end do
+    call pb_phi_quantity_length_power(PB_PHI_K, power, ierr)
+    call check(ierr == PB_OK .and. power == 2, 'length power of K = 2')
+    call pb_phi_quantity_length_power(PB_PHI_S0_CARMAN, power, ierr)
+    call check(ierr == PB_OK .and. power == -1, 'length power of S0_carman = -1')
+    call pb_phi_quantity_length_power(PB_PHI_VS, power, ierr)
+    call check(ierr == PB_OK .and. power == 3, 'length power of Vs = 3')
+    call pb_phi_quantity_length_power(PB_PHI_POROSITY, power, ierr)
+    call check(ierr == PB_OK .and. power == 0, 'length power of the porosity = 0')
+    call check(pb_phi_model_builtin_count() == 2, 'two built-in Phi models')
+    call check(pb_phi_model_builtin_name(1) == 'paper-A', 'built-in model 1 is paper-A')
+    call check(pb_phi_model_builtin_name(2) == 'paper-B', 'built-in model 2 is paper-B')
+
+    ! --- paper-A: Eqs. 11, 19, 20 at d_mean = 6.072 mm (kept as goodphi for the matrix)
+    call pb_phi_model_builtin('paper-A', goodphi, ierr)
+    call require_ok('pb_phi_model_builtin(paper-A)')
+    call pb_phi_model_text(goodphi, PB_PHI_FIELD_NAME, text, ierr)
+    call check(ierr == PB_OK .and. text == 'paper-A', 'paper-A: name "' // text // '"')
+    call pb_phi_model_text(goodphi, PB_PHI_FIELD_ORIGIN, text, ierr)
+    call check(ierr == PB_OK .and. text == 'builtin:paper-A', 'paper-A: origin "' // text // '"')
+    call pb_phi_model_text(goodphi, PB_PHI_FIELD_SET, text, ierr)
+    call check(ierr == PB_OK .and. text == 'A', 'paper-A: set "' // text // '"')
+    call pb_phi_model_text(goodphi, PB_PHI_FIELD_SOURCE_SHA256, text, ierr)
+    call check(ierr == PB_OK .and. text == '', 'paper-A: no source SHA-256')
+    call pb_phi_model_info(goodphi, version, ref_phi_quantities, x_min, x_max, ierr)
+    call require_ok('pb_phi_model_info(paper-A)')
+    call check(version == 1, 'paper-A: format_version ' // istr(int(version, c_int64_t)))
+    call check(ref_phi_quantities >= 11, 'paper-A: ' // istr(int(ref_phi_quantities, c_int64_t)) &
+               // ' quantities')
+    call check(close_rel(x_min, 0.0001_c_double / kd_mm, 1e-12_c_double) .and. &
+               close_rel(x_max, 1.15_c_double / kd_mm, 1e-12_c_double), &
+               'paper-A: x range ' // str(x_min) // ' .. ' // str(x_max))
+    setup = -1
+    call pb_phi_model_get_setup(goodphi, setup, ierr)
+    call require_ok('pb_phi_model_get_setup(paper-A)')
+    call check(setup(PB_PHI_SETUP_D_MEAN) == kd, 'paper-A: setup d_mean ' // &
+               str(setup(PB_PHI_SETUP_D_MEAN)))
+    call check(setup(PB_PHI_SETUP_EXPANSION_FACTOR) == 1e-4_c_double, &
+               'paper-A: setup expansion factor ' // str(setup(PB_PHI_SETUP_EXPANSION_FACTOR)))
+    do i = 1, size(sigmas_mm)
+      s = sigmas_mm(i)
+      values = -1
+      sd = -1
+      vflags = -1
+      call pb_phi_model_eval(goodphi, kd, s * 1e-3_c_double, 0, values, sd, vflags, ierr)
+      call require_ok('pb_phi_model_eval(paper-A)')
+      call check(close_rel(values(PB_PHI_POROSITY), eq11_porosity(s), 1e-12_c_double), &
+                 'paper-A: porosity ' // str(values(PB_PHI_POROSITY)) // ' at sigma ' // str(s) // &
+                 ' mm is not Eq. 11 ' // str(eq11_porosity(s)))
+      call check(close_rel(values(PB_PHI_S0_CARMAN), eq19_s0_carman(s), 1e-12_c_double), &
+                 'paper-A: S0_carman ' // str(values(PB_PHI_S0_CARMAN)) // ' at sigma ' // &
+                 str(s) // ' mm is not Eq. 19 ' // str(eq19_s0_carman(s)))
+      call check(close_rel(values(PB_PHI_TAU), eq20_tau(s), 1e-12_c_double), &
+                 'paper-A: tau ' // str(values(PB_PHI_TAU)) // ' at sigma ' // str(s) // &
+                 ' mm is not Eq. 20 ' // str(eq20_tau(s)))
+      call check(vflags(PB_PHI_POROSITY) == PB_PHI_VALUE_NO_UNCERTAINTY .and. &
+                 vflags(PB_PHI_S0_CARMAN) == PB_PHI_VALUE_NO_UNCERTAINTY, &
+                 'paper-A: published functions are flagged PB_PHI_VALUE_NO_UNCERTAINTY')
+      call check(ieee_is_nan(sd(PB_PHI_POROSITY)) .and. ieee_is_nan(sd(PB_PHI_TAU)), &
+                 'paper-A: the uncertainty of a published function is NaN')
+      call check(ieee_is_nan(values(PB_PHI_K)) .and. vflags(PB_PHI_K) == PB_PHI_VALUE_ABSENT, &
+                 'paper-A: K is absent (NaN, PB_PHI_VALUE_ABSENT)')
+      ! without the optional arrays: the same values
+      again = -1
+      call pb_phi_model_eval(goodphi, kd, s * 1e-3_c_double, 0, again, ierr=ierr)
+      call check(ierr == PB_OK .and. all(same_or_nan(again, values)), &
+                 'paper-A: eval without sd and value_flags gives other values')
+      ! the closures are the laws at Eqs. 11, 19, 20
+      phi = eq11_porosity(s)
+      s0 = eq19_s0_carman(s)
+      tau = eq20_tau(s)
+      do il = 1, size(laws)
+        closure = -1
+        flag = -1
+        call pb_phi_model_closure(goodphi, laws(il), kd, s * 1e-3_c_double, 0, mu, rho, u, &
+                                  closure, flag, ierr)
+        call require_ok('pb_phi_model_closure(paper-A)')
+        call pb_closure_coefficients(laws(il), phi, 6 / s0, tau, A, B, ierr)
+        call require_ok('pb_closure_coefficients')
+        call check(flag == 0, 'paper-A closure: value_flags ' // istr(int(flag, c_int64_t)))
+        call check(close_rel(closure(PB_CLOSURE_A), A, 1e-12_c_double), 'paper-A closure: A ' // &
+                   str(closure(PB_CLOSURE_A)) // ' vs ' // str(A) // ' (law ' // &
+                   istr(int(laws(il), c_int64_t)) // ', sigma ' // str(s) // ' mm)')
+        call check(abs(closure(PB_CLOSURE_B) - B) <= 1e-12_c_double * abs(B), &
+                   'paper-A closure: B ' // str(closure(PB_CLOSURE_B)) // ' vs ' // str(B))
+        call check(closure(PB_CLOSURE_D) == closure(PB_CLOSURE_A) .and. &
+                   closure(PB_CLOSURE_F) == 2 * closure(PB_CLOSURE_B), &
+                   'paper-A closure: d = A, f = 2 B')
+        call check(abs(closure(PB_CLOSURE_POROSITY) - phi) <= 1e-15_c_double, &
+                   'paper-A closure: porosity ' // str(closure(PB_CLOSURE_POROSITY)))
+        call check(close_rel(closure(PB_CLOSURE_D32) * s0 / 6, 1.0_c_double, 1e-12_c_double), &
+                   'paper-A closure: d32 = 6 / S0_carman')
+      end do
+    end do
+
+    ! --- paper-B: no porosity, so the Ergun closure is refused
+    call pb_phi_model_builtin('paper-B', paper_b, ierr)
+    call require_ok('pb_phi_model_builtin(paper-B)')
+    call pb_phi_model_text(paper_b, PB_PHI_FIELD_SET, text, ierr)
+    call check(ierr == PB_OK .and. text == 'B', 'paper-B: set "' // text // '"')
+    call pb_phi_model_eval(paper_b, kd, 0.6e-3_c_double, 0, values, sd, vflags, ierr)
+    call require_ok('pb_phi_model_eval(paper-B)')
+    call check(ieee_is_nan(values(PB_PHI_POROSITY)) .and. &
+               vflags(PB_PHI_POROSITY) == PB_PHI_VALUE_ABSENT, 'paper-B: no porosity')
+    call check(close_rel(values(PB_PHI_TAU), eq20_tau(0.6_c_double), 1e-12_c_double), &
+               'paper-B: tau is Eq. 20')
+    closure = -1
+    call pb_phi_model_closure(paper_b, PB_LAW_ERGUN, kd, 0.6e-3_c_double, 0, mu, rho, u, &
+                              closure, ierr=ierr)
+    call check(ierr == PB_ERR_UNSUPPORTED, 'paper-B: Ergun closure gave ' // pb_status_name(ierr))
+    call check(index(pb_last_error_message(), 'porosity') > 0, 'paper-B: message "' // &
+               pb_last_error_message() // '" does not name the porosity')
+    call check(all(closure == -1), 'paper-B: a refused closure wrote')
+    call pb_clear_error()
+    call pb_phi_model_destroy(paper_b)
+
+    ! --- extrapolation: refused in the matrix, flagged here
+    s = 1.5_c_double
+    call pb_phi_model_eval(goodphi, kd, s * 1e-3_c_double, PB_PHI_EXTRAPOLATE, values, &
+                           value_flags=vflags, ierr=ierr)
+    call require_ok('pb_phi_model_eval(paper-A, 1.5 mm, PB_PHI_EXTRAPOLATE)')
+    call check(vflags(PB_PHI_POROSITY) == ior(PB_PHI_VALUE_EXTRAPOLATED, &
+                                              PB_PHI_VALUE_NO_UNCERTAINTY), &
+               'extrapolated porosity flags ' // istr(int(vflags(PB_PHI_POROSITY), c_int64_t)))
+    call check(close_rel(values(PB_PHI_POROSITY), eq11_porosity(s), 1e-12_c_double), &
+               'extrapolated porosity is Eq. 11')
+    ! The range is in sigma/d_mean: 1.5 mm lies inside it at twice the paper's d_mean.
+    call pb_phi_model_eval(goodphi, 2 * kd, s * 1e-3_c_double, 0, values, value_flags=vflags, &
+                           ierr=ierr)
+    call check(ierr == PB_OK .and. vflags(PB_PHI_POROSITY) == PB_PHI_VALUE_NO_UNCERTAINTY, &
+               '1.5 mm at d_mean = 12.144 mm is inside the range')
+    call pb_phi_model_closure(goodphi, PB_LAW_ERGUN, kd, 2e-3_c_double, PB_PHI_EXTRAPOLATE, mu, &
+                              rho, u, closure, flag, ierr)
+    call check(ierr == PB_OK .and. flag == PB_PHI_VALUE_EXTRAPOLATED, &
+               'extrapolated closure: value_flags ' // istr(int(flag, c_int64_t)))
+    cflags = -1
+    call pb_phi_model_closure_cells(goodphi, PB_LAW_ERGUN, [kd, kd], &
+                                    [0.1e-3_c_double, 1.5e-3_c_double], PB_PHI_EXTRAPOLATE, &
+                                    cell_flags=cflags, ierr=ierr)
+    call check(ierr == PB_OK .and. cflags(1) == 0 .and. cflags(2) == PB_PHI_VALUE_EXTRAPOLATED &
+               .and. all(cflags(3:) == -1), 'extrapolated cells: cell_flags')
+
+    ! --- many cells at once = one cell at a time, bit for bit
+    do i = 1, n
+      dm(i) = 3e-3_c_double + 6e-3_c_double * (i - 1) / (n - 1)
+      sg(i) = dm(i) * (0.0001_c_double + (1.15_c_double - 0.0001_c_double) * &
+                       mod(7 * i, n) / (n - 1)) / kd_mm
+    end do
+    do il = 1, size(laws)
+      cd = -1
+      cf = -1
+      cp = -1
+      cflags = -1
+      call pb_phi_model_closure_cells(goodphi, laws(il), dm, sg, 0, cd, cf, cp, cflags, ierr)
+      call require_ok('pb_phi_model_closure_cells(paper-A)')
+      do i = 1, n
+        call pb_phi_model_closure(goodphi, laws(il), dm(i), sg(i), 0, mu, rho, u, closure, &
+                                  ierr=ierr)
+        call require_ok('pb_phi_model_closure(paper-A, cell)')
+        call check(cd(i) == closure(PB_CLOSURE_D) .and. cf(i) == closure(PB_CLOSURE_F) .and. &
+                   cp(i) == closure(PB_CLOSURE_POROSITY) .and. cflags(i) == 0, &
+                   'closure_cells: cell ' // istr(int(i, c_int64_t)) // ' differs from ' // &
+                   'pb_phi_model_closure (law ' // istr(int(laws(il), c_int64_t)) // ')')
+      end do
+    end do
+    ! strided arrays (copied in and out by the compiler), some outputs left out
+    call pb_phi_model_closure_cells(goodphi, PB_LAW_ERGUN, dm, sg, 0, cd, cf, cp, cflags, ierr)
+    call require_ok('pb_phi_model_closure_cells(paper-A, Ergun)')
+    strided = -1
+    call pb_phi_model_closure_cells(goodphi, PB_LAW_ERGUN, dm, sg, 0, d=strided(1, :), &
+                                    porosity=strided(2, :), ierr=ierr)
+    call check(ierr == PB_OK .and. all(strided(1, :) == cd) .and. all(strided(2, :) == cp), &
+               'closure_cells: strided d and porosity differ')
+    cflags = -1
+    call pb_phi_model_closure_cells(goodphi, PB_LAW_ERGUN, dm(1:n:2), sg(1:n:2), 0, &
+                                    cell_flags=cflags, ierr=ierr)
+    call check(ierr == PB_OK .and. all(cflags(1:n / 2) == 0) .and. all(cflags(n / 2 + 1:) == -1), &
+               'closure_cells: cell_flags alone, strided inputs')
+    call pb_phi_model_closure_cells(goodphi, PB_LAW_ERGUN, none, none, 0, f=none, ierr=ierr)
+    call check(ierr == PB_OK, 'closure_cells: no cells gave ' // pb_status_name(ierr))
+    call pb_phi_model_closure_cells(goodphi, PB_LAW_ERGUN, none, none, 0, cell_flags=nflags, &
+                                    ierr=ierr)
+    call check(ierr == PB_OK, 'closure_cells: no cells (flags only) gave ' // pb_status_name(ierr))
+
+    ! --- a model built from fits of sigma in mm, written, read back: the fits' values
+    call study_like_data(x, y_phi, y_s0)
+    call pb_fit_models(x, y_phi, PB_MODEL_MASK_ALL, fit_phi, ierr)
+    call require_ok('pb_fit_models (porosity-like)')
+    call pb_fit_models(x, y_s0, ishft(1_c_int32_t, PB_MODEL_M4 - 1), fit_s0, ierr)
+    call require_ok('pb_fit_models (S0-like, M4)')
+    call pb_phi_model_create(kd, built, ierr)
+    call require_ok('pb_phi_model_create')
+    call pb_phi_model_text(built, PB_PHI_FIELD_ORIGIN, text, ierr)
+    call check(ierr == PB_OK .and. text == 'created', 'created model: origin "' // text // '"')
+    call pb_phi_model_add_fit(built, PB_PHI_POROSITY, fit_phi, PB_MODEL_BEST, 1e-3_c_double, ierr)
+    call require_ok('pb_phi_model_add_fit(porosity)')
+    call pb_phi_model_add_fit(built, PB_PHI_S0_CARMAN, fit_s0, PB_MODEL_M4, 1e-3_c_double, ierr)
+    call require_ok('pb_phi_model_add_fit(S0_carman)')
+    call pb_phi_model_set_text(built, PB_PHI_FIELD_NAME, 'synthetic   ', ierr)  ! blanks trimmed
+    call require_ok('pb_phi_model_set_text(name)')
+    call pb_phi_model_set_text(built, PB_PHI_FIELD_SOURCE_SHA256, repeat('a', 64), ierr)
+    call require_ok('pb_phi_model_set_text(source_sha256)')
+    call pb_phi_model_set_setup(built, PB_PHI_SETUP_N_PARTICLES, 10000.0_c_double, ierr)
+    call require_ok('pb_phi_model_set_setup(n_particles)')
+    call pb_phi_model_set_setup(built, PB_PHI_SETUP_POROSITY, 0.413_c_double, ierr)
+    call require_ok('pb_phi_model_set_setup(porosity)')
+    call pb_phi_model_info(built, n_quantities=nq, ierr=ierr)
+    call check(ierr == PB_OK .and. nq == 2, 'built model: 2 quantities')
+    path = tmp_path('phi_model.json')
+    call pb_phi_model_write(built, path, ierr)
+    call require_ok('pb_phi_model_write')
+    call pb_phi_model_load(path // '   ', loaded, ierr)   ! trailing blanks are ignored
+    call require_ok('pb_phi_model_load')
+    call remove_file(path)
+    call pb_phi_model_text(loaded, PB_PHI_FIELD_NAME, text, ierr)
+    call check(ierr == PB_OK .and. text == 'synthetic', 'loaded model: name "' // text // '"')
+    call pb_phi_model_text(loaded, PB_PHI_FIELD_ORIGIN, text, ierr)
+    call check(ierr == PB_OK .and. text == path, 'loaded model: origin "' // text // '"')
+    call pb_phi_model_text(loaded, PB_PHI_FIELD_SOURCE_SHA256, text, ierr)
+    call check(ierr == PB_OK .and. text == repeat('a', 64), &
+               'loaded model: SHA-256 "' // text // '"')
+    call pb_phi_model_get_setup(loaded, setup, ierr)
+    call check(ierr == PB_OK .and. setup(PB_PHI_SETUP_D_MEAN) == kd .and. &
+               setup(PB_PHI_SETUP_N_PARTICLES) == 10000 .and. &
+               setup(PB_PHI_SETUP_POROSITY) == 0.413_c_double .and. &
+               ieee_is_nan(setup(PB_PHI_SETUP_SEEDS)), 'loaded model: setup')
+    call pb_phi_model_info(loaded, version, nq, x_min, x_max, ierr)
+    call check(ierr == PB_OK .and. version == 1 .and. nq == 2, 'loaded model: info')
+    call check(close_rel(x_min, 0.0001_c_double / kd_mm, 1e-12_c_double) .and. &
+               close_rel(x_max, 1.15_c_double / kd_mm, 1e-12_c_double), &
+               'loaded model: x range ' // str(x_min) // ' .. ' // str(x_max))
+    call pb_fit_eval(fit_phi, PB_MODEL_BEST, x, fx, ierr)
+    call require_ok('pb_fit_eval(porosity)')
+    call pb_fit_eval(fit_s0, PB_MODEL_M4, x, fy, ierr)
+    call require_ok('pb_fit_eval(S0)')
+    do i = 1, size(x)
+      call pb_phi_model_eval(loaded, kd, x(i) * 1e-3_c_double, 0, values, sd, vflags, ierr)
+      call require_ok('pb_phi_model_eval(loaded)')
+      call check(close_rel(values(PB_PHI_POROSITY), fx(i), 1e-12_c_double), &
+                 'loaded model: porosity ' // str(values(PB_PHI_POROSITY)) // &
+                 ' vs pb_fit_eval ' // str(fx(i)) // ' at sigma ' // str(x(i)) // ' mm')
+      call check(close_rel(values(PB_PHI_S0_CARMAN), fy(i), 1e-12_c_double), &
+                 'loaded model: S0 ' // str(values(PB_PHI_S0_CARMAN)) // ' vs pb_fit_eval ' // &
+                 str(fy(i)) // ' at sigma ' // str(x(i)) // ' mm')
+      call check(vflags(PB_PHI_POROSITY) == 0 .and. vflags(PB_PHI_S0_CARMAN) == 0 .and. &
+                 sd(PB_PHI_S0_CARMAN) > 0 .and. ieee_is_nan(values(PB_PHI_TAU)), &
+                 'loaded model: flags, uncertainty, absent tau')
+      ! geometric similarity: the same bed of spheres twice as large
+      call pb_phi_model_eval(loaded, 2 * kd, 2 * x(i) * 1e-3_c_double, 0, again, ierr=ierr)
+      call check(ierr == PB_OK .and. &
+                 close_rel(again(PB_PHI_POROSITY), values(PB_PHI_POROSITY), 1e-14_c_double) .and. &
+                 close_rel(2 * again(PB_PHI_S0_CARMAN), values(PB_PHI_S0_CARMAN), 1e-14_c_double), &
+                 'loaded model: geometric similarity')
+    end do
+    ! the function of S0 and its parameters: the fit's (x in mm) in x = sigma/d_mean
+    call pb_phi_model_quantity(loaded, PB_PHI_S0_CARMAN, holds, fit_model, k, x_min, x_max, &
+                               n_points, ierr)
+    call require_ok('pb_phi_model_quantity(S0_carman)')
+    call check(holds .and. fit_model == PB_MODEL_M4 .and. k == 3 .and. n_points == 24, &
+               'loaded model: S0 is M4 with 3 parameters fitted to 24 points')
+    call pb_phi_model_quantity(loaded, PB_PHI_TAU, holds, fit_model, k, x_min, x_max, n_points, &
+                               ierr)
+    call check(ierr == PB_OK .and. .not. holds .and. fit_model == 0 .and. k == 0 .and. &
+               n_points == 0 .and. ieee_is_nan(x_min), 'loaded model: tau not held')
+    p = -7
+    cov = -7
+    call pb_phi_model_params(loaded, PB_PHI_S0_CARMAN, p, cov, ierr)
+    call require_ok('pb_phi_model_params(S0_carman)')
+    call pb_fit_params(fit_s0, PB_MODEL_M4, fp, ierr)
+    call require_ok('pb_fit_params(S0)')
+    fc = -7
+    call pb_fit_covariance(fit_s0, PB_MODEL_M4, fc, ierr)
+    call require_ok('pb_fit_covariance(S0)')
+    call pb_fit_stderrs(fit_s0, PB_MODEL_M4, se, ierr)
+    call require_ok('pb_fit_stderrs(S0)')
+    scale = [kd, kd, kd_mm]   ! y = S0 d_mean (S0 ~ 1/length); p3 multiplies x = sigma/d_mean
+    do i = 1, 3
+      call check(close_rel(p(i), fp(i) * scale(i), 1e-10_c_double), 'loaded model: S0 p' // &
+                 istr(int(i, c_int64_t)) // ' ' // str(p(i)) // ' vs ' // str(fp(i) * scale(i)))
+      call check(close_rel(sqrt(fc(i, i)), se(i), 1e-14_c_double), &
+                 'pb_fit_covariance: diagonal is not the square of pb_fit_stderrs')
+      do j = 1, 3
+        call check(close_rel(cov(i, j), fc(i, j) * scale(i) * scale(j), 1e-8_c_double), &
+                   'loaded model: S0 covariance (' // istr(int(i, c_int64_t)) // ', ' // &
+                   istr(int(j, c_int64_t)) // ')')
+        call check(close_rel(fc(i, j), fc(j, i), 1e-12_c_double), 'pb_fit_covariance: symmetric')
+      end do
+    end do
+    call check(p(4) == -7 .and. all(cov(4, :) == -7) .and. all(cov(:, 4) == -7) .and. &
+               all(fc(4, :) == -7) .and. all(fc(:, 4) == -7), &
+               'params, covariance: elements beyond k were written')
+    do i = 1, 3
+      do j = 1, 3
+        call check(close_rel(cov(i, j), cov(j, i), 1e-12_c_double), 'params: symmetric')
+      end do
+    end do
+    p_ref = p(1:3)
+    ! only one of the arrays
+    pc = -7
+    call pb_phi_model_params(loaded, PB_PHI_S0_CARMAN, covariance=pc, ierr=ierr)
+    call check(ierr == PB_OK .and. all(pc == cov(1:3, 1:3)), 'params: covariance alone')
+    p = -7
+    call pb_phi_model_params(loaded, PB_PHI_S0_CARMAN, p(1:3), ierr=ierr)
+    call check(ierr == PB_OK .and. all(p(1:3) == p_ref), 'params: params alone')
+    call pb_phi_model_params(loaded, PB_PHI_S0_CARMAN, ierr=ierr)
+    call check(ierr == PB_OK, 'params: neither array')
+    call pb_phi_model_destroy(built)
+    call pb_phi_model_destroy(loaded)
+    call pb_fit_destroy(fit_phi)
+    call pb_fit_destroy(fit_s0)
+
+    ! --- a model from printed parameters: Eq. 19 with a covariance, Eq. 11 without
+    call pb_phi_model_create(kd, printed, ierr)
+    call require_ok('pb_phi_model_create (printed)')
+    pc = reshape([4.0_c_double, 0.1_c_double, 0.01_c_double, &
+                  0.1_c_double, 0.09_c_double, 0.002_c_double, &
+                  0.01_c_double, 0.002_c_double, 0.0004_c_double], [3, 3])
+    call pb_phi_model_add_function(printed, PB_PHI_S0_CARMAN, PB_MODEL_M4, &
+                                   [1001.0_c_double, -9.6_c_double, 2.0_c_double], 1e-3_c_double, &
+                                   0.0_c_double, 1.15_c_double, 25_c_int64_t, pc, ierr)
+    call require_ok('pb_phi_model_add_function(S0_carman, covariance)')
+    call pb_phi_model_add_function(printed, PB_PHI_POROSITY, PB_MODEL_M2, &
+                                   [0.4124_c_double, -0.0005_c_double, -0.0013_c_double], &
+                                   1e-3_c_double, 0.0_c_double, 1.15_c_double, 0_c_int64_t, &
+                                   ierr=ierr)
+    call require_ok('pb_phi_model_add_function(porosity)')
+    s = 0.6_c_double
+    call pb_phi_model_eval(printed, kd, s * 1e-3_c_double, 0, values, sd, vflags, ierr)
+    call require_ok('pb_phi_model_eval(printed)')
+    call check(close_rel(values(PB_PHI_S0_CARMAN), eq19_s0_carman(s), 1e-12_c_double) .and. &
+               close_rel(values(PB_PHI_POROSITY), eq11_porosity(s), 1e-12_c_double), &
+               'printed model: Eqs. 11 and 19')
+    ! the delta method: sd = sqrt(g^T C g), g the gradient of p1 + p2 exp(p3 s) in p
+    g = [1.0_c_double, exp(2 * s), -9.6_c_double * s * exp(2 * s)]
+    expected = sqrt(dot_product(g, matmul(pc, g)))
+    call check(close_rel(sd(PB_PHI_S0_CARMAN), expected, 1e-10_c_double), &
+               'printed model: sd ' // str(sd(PB_PHI_S0_CARMAN)) // ' vs ' // str(expected))
+    call check(vflags(PB_PHI_S0_CARMAN) == 0 .and. &
+               vflags(PB_PHI_POROSITY) == PB_PHI_VALUE_NO_UNCERTAINTY, 'printed model: flags')
+    call pb_phi_model_quantity(printed, PB_PHI_S0_CARMAN, n_points=n_points, ierr=ierr)
+    call check(ierr == PB_OK .and. n_points == 25, 'printed model: n_points')
+    cov = -7
+    call pb_phi_model_params(printed, PB_PHI_S0_CARMAN, p, cov, ierr)
+    call require_ok('pb_phi_model_params(printed)')
+    scale = [kd, kd, kd_mm]
+    call check(close_rel(p(1), 1001 * kd, 1e-12_c_double) .and. &
+               close_rel(p(2), -9.6_c_double * kd, 1e-12_c_double) .and. &
+               close_rel(p(3), 2 * kd_mm, 1e-12_c_double), 'printed model: parameters in x')
+    do i = 1, 3
+      do j = 1, 3
+        call check(close_rel(cov(i, j), pc(i, j) * scale(i) * scale(j), 1e-12_c_double), &
+                   'printed model: covariance (' // istr(int(i, c_int64_t)) // ', ' // &
+                   istr(int(j, c_int64_t)) // ')')
+      end do
+    end do
+    ! its Ergun closure is paper-A's
+    call pb_phi_model_closure(printed, PB_LAW_ERGUN, kd, s * 1e-3_c_double, 0, mu, rho, u, &
+                              closure, ierr=ierr)
+    call require_ok('pb_phi_model_closure(printed)')
+    call pb_phi_model_closure(goodphi, PB_LAW_ERGUN, kd, s * 1e-3_c_double, 0, mu, rho, u, &
+                              other, ierr=ierr)
+    call check(close_rel(closure(PB_CLOSURE_A), other(PB_CLOSURE_A), 1e-12_c_double) .and. &
+               close_rel(closure(PB_CLOSURE_B), other(PB_CLOSURE_B), 1e-12_c_double), &
+               'printed model: the Ergun closure of paper-A')
+    call pb_phi_model_destroy(printed)
+
+    ! --- a hand-written file
+    path = tmp_path('hand.json')
+    call write_text_file(path, hand_model_json())
+    call pb_phi_model_load(path, hand, ierr)
+    call require_ok('pb_phi_model_load(hand-written)')
+    call remove_file(path)
+    call pb_phi_model_eval(hand, 0.002_c_double, 0.0002_c_double, 0, values, ierr=ierr)
+    call check(ierr == PB_OK .and. abs(values(PB_PHI_POROSITY) - (0.41_c_double - 0.001_c_double &
+               + 0.0002_c_double)) <= 1e-15_c_double, 'hand-written model: porosity')
+    call check(close_rel(values(PB_PHI_S0_CARMAN), (6.1_c_double - 0.07_c_double * &
+               exp(0.96_c_double)) / 0.002_c_double, 1e-12_c_double), 'hand-written model: S0')
+    call pb_phi_model_destroy(hand)
+    call check(.not. c_associated(hand%ptr), 'pb_phi_model_destroy resets the handle')
+
+    ! --- the builder the matrix must leave unchanged
+    call pb_phi_model_create(kd, goodbuilder, ierr)
+    call require_ok('pb_phi_model_create (builder)')
+    call pb_phi_model_set_text(goodbuilder, PB_PHI_FIELD_NAME, 'builder', ierr)
+    call require_ok('pb_phi_model_set_text (builder)')
+    call pb_phi_model_set_setup(goodbuilder, PB_PHI_SETUP_SEEDS, 3.0_c_double, ierr)
+    call require_ok('pb_phi_model_set_setup (builder)')
+    call pb_phi_model_add_function(goodbuilder, PB_PHI_S0_CARMAN, PB_MODEL_M4, &
+                                   [1001.0_c_double, -9.6_c_double, 2.0_c_double], 1e-3_c_double, &
+                                   0.0_c_double, 1.15_c_double, 0_c_int64_t, ierr=ierr)
+    call require_ok('pb_phi_model_add_function (builder)')
+    call pb_clear_error()
+  end subroutine test_phi_model
+
+  ! Elementwise: equal, or both NaN.
+  elemental logical function same_or_nan(a, b)
+    real(c_double), intent(in) :: a, b
+    same_or_nan = a == b .or. (ieee_is_nan(a) .and. ieee_is_nan(b))
+  end function same_or_nan
 
   ! ---------------------------------------------------------------------------------------
   ! log callback
@@ -3058,6 +3615,541 @@ contains
   end subroutine test_bad_pore_inputs
 
   ! ---------------------------------------------------------------------------------------
+  ! bad-input matrix: Phi models (and pb_fit_covariance)
+  ! ---------------------------------------------------------------------------------------
+
+  subroutine test_bad_phi_inputs()
+    character(len=*), parameter :: ld = 'pb_phi_model_load', bi = 'pb_phi_model_builtin'
+    character(len=*), parameter :: ev = 'pb_phi_model_eval', cl = 'pb_phi_model_closure'
+    character(len=*), parameter :: cc = 'pb_phi_model_closure_cells', cr = 'pb_phi_model_create'
+    character(len=*), parameter :: st = 'pb_phi_model_set_text', ss = 'pb_phi_model_set_setup'
+    character(len=*), parameter :: ad = 'pb_phi_model_add_fit', af = 'pb_phi_model_add_function'
+    character(len=*), parameter :: wr = 'pb_phi_model_write', pa = 'pb_phi_model_params'
+    character(len=*), parameter :: qu = 'pb_phi_model_quantity', fc = 'pb_fit_covariance'
+    character(len=*), parameter :: nowhere = '/nonexistent/dir/model.json'
+    real(c_double), parameter :: kd = 6.072e-3_c_double
+    real(c_double), parameter :: mu = 1e-3_c_double, rho = 998.2_c_double, u = 0.01_c_double
+    real(c_double), parameter :: eq19(3) = [1001.0_c_double, -9.6_c_double, 2.0_c_double]
+    type(pb_phi_model) :: paper_b, empty_model
+    type(pb_fit) :: line_fit
+    real(c_double) :: values(PB_PHI_COUNT), sd(PB_PHI_COUNT), setup(PB_PHI_SETUP_COUNT)
+    real(c_double) :: closure(PB_CLOSURE_COUNT), dm(3), sg(3), out(3), out2(3), p(3), cov(3, 3)
+    real(c_double) :: tall(9, 1), small(2, 2), wide(3, 2), x_min, x(25), y(25)
+    integer(c_int32_t) :: vflags(PB_PHI_COUNT), cflags(3), power, version, nq, k
+    integer(c_int64_t) :: n_points
+    character(len=:), allocatable :: text, path, json
+    logical :: holds
+
+    if (.not. c_associated(goodphi%ptr) .or. .not. c_associated(goodbuilder%ptr)) then
+      call check(.false., 'Phi model: no paper-A or builder model for the bad-input matrix')
+      return
+    end if
+
+    ! --- reading files
+    path = tmp_path('bad_model.json')
+    json = hand_model_json()
+    call pb_phi_model_load(nowhere, badphi, ierr)
+    call expect_failure('Phi model: missing file', ld, PB_ERR_IO, nowhere)
+    call pb_phi_model_load(tmp_dir(), badphi, ierr)
+    call expect_failure('Phi model: a folder', ld, PB_ERR_IO, 'folder')
+    call pb_phi_model_load('', badphi, ierr)
+    call expect_failure('Phi model: empty path', ld, PB_ERR_IO, "''")
+    call write_text_file(path, json(1:len(json) / 2))
+    call pb_phi_model_load(path, badphi, ierr)
+    call expect_failure('Phi model: truncated file', ld, PB_ERR_PARSE, 'not valid JSON')
+    call write_text_file(path, '')
+    call pb_phi_model_load(path, badphi, ierr)
+    call expect_failure('Phi model: empty file', ld, PB_ERR_PARSE, path)
+    call write_text_file(path, json // 'x')
+    call pb_phi_model_load(path, badphi, ierr)
+    call expect_failure('Phi model: trailing content', ld, PB_ERR_PARSE, path)
+    call write_text_file(path, replaced(json, '"format_version": 1', '"format_version": 2'))
+    call pb_phi_model_load(path, badphi, ierr)
+    call expect_failure('Phi model: newer format_version', ld, PB_ERR_UNSUPPORTED, 'newer')
+    call write_text_file(path, replaced(json, '"format_version": 1', '"format_version": 1.5'))
+    call pb_phi_model_load(path, badphi, ierr)
+    call expect_failure('Phi model: format_version 1.5', ld, PB_ERR_PARSE, 'whole number')
+    call write_text_file(path, replaced(json, '"format_version": 1, ', ''))
+    call pb_phi_model_load(path, badphi, ierr)
+    call expect_failure('Phi model: no format_version', ld, PB_ERR_PARSE, 'format_version')
+    call write_text_file(path, replaced(json, '"porebed-phi-model"', '"other"'))
+    call pb_phi_model_load(path, badphi, ierr)
+    call expect_failure('Phi model: another format', ld, PB_ERR_PARSE, 'not a porebed Phi model')
+    call write_text_file(path, replaced(json, '"d_mean": 0.002, ', ''))
+    call pb_phi_model_load(path, badphi, ierr)
+    call expect_failure('Phi model: no setup d_mean', ld, PB_ERR_PARSE, 'd_mean')
+    call write_text_file(path, replaced(json, '"d_mean": 0.002', '"d_mean": -1'))
+    call pb_phi_model_load(path, badphi, ierr)
+    call expect_failure('Phi model: setup d_mean -1', ld, PB_ERR_PARSE, 'd_mean')
+    call write_text_file(path, replaced(json, '"model": "M2"', '"model": "M7"'))
+    call pb_phi_model_load(path, badphi, ierr)
+    call expect_failure('Phi model: model M7', ld, PB_ERR_PARSE, '"M7" is not a model name')
+    call write_text_file(path, replaced(json, '[0.41, -0.01, 0.02]', '[0.41, -0.01]'))
+    call pb_phi_model_load(path, badphi, ierr)
+    call expect_failure('Phi model: 2 params for M2', ld, PB_ERR_PARSE, 'array of 3 numbers')
+    call write_text_file(path, replaced(json, '0.41', 'NaN'))
+    call pb_phi_model_load(path, badphi, ierr)
+    call expect_failure('Phi model: NaN parameter', ld, PB_ERR_PARSE, path)
+    call write_text_file(path, replaced(json, '0.41', '1e999'))
+    call pb_phi_model_load(path, badphi, ierr)
+    call expect_failure('Phi model: parameter 1e999', ld, PB_ERR_PARSE, path)
+    call write_text_file(path, replaced(json, '[[1e-6', '[[-1e-6'))
+    call pb_phi_model_load(path, badphi, ierr)
+    call expect_failure('Phi model: covariance not positive definite', ld, PB_ERR_PARSE, &
+                        'not positive definite')
+    call write_text_file(path, replaced(json, '[[1e-6, 0, 0]', '[[1e-6, 1e-7, 0]'))
+    call pb_phi_model_load(path, badphi, ierr)
+    call expect_failure('Phi model: covariance not symmetric', ld, PB_ERR_PARSE, 'not symmetric')
+    call write_text_file(path, replaced(json, '"range": [0.0, 0.2]', '"range": [0.2, 0.1]'))
+    call pb_phi_model_load(path, badphi, ierr)
+    call expect_failure('Phi model: empty range', ld, PB_ERR_PARSE, 'empty')
+    call write_text_file(path, replaced(json, '"length_power": 0', '"length_power": 1'))
+    call pb_phi_model_load(path, badphi, ierr)
+    call expect_failure('Phi model: wrong length_power', ld, PB_ERR_PARSE, 'length_power')
+    call remove_file(path)
+    call pb_phi_model_load(path // achar(0) // 'x', badphi, ierr)
+    call expect_refusal('Phi model: NUL in the path', PB_ERR_INVALID_ARGUMENT)
+
+    ! --- built-in models
+    call pb_phi_model_builtin('paper-C', badphi, ierr)
+    call expect_failure('Phi model: built-in paper-C', bi, PB_ERR_OUT_OF_RANGE, 'paper-A')
+    call pb_phi_model_builtin('', badphi, ierr)
+    call expect_failure('Phi model: built-in ""', bi, PB_ERR_OUT_OF_RANGE, 'name')
+    call pb_phi_model_builtin('paper' // achar(0) // '-A', badphi, ierr)
+    call expect_refusal('Phi model: NUL in the built-in name', PB_ERR_INVALID_ARGUMENT)
+    call expect_value("pb_phi_model_builtin_name(0) = ''", pb_phi_model_builtin_name(0) == '')
+    call expect_value("pb_phi_model_builtin_name(count + 1) = ''", &
+                      pb_phi_model_builtin_name(pb_phi_model_builtin_count() + 1) == '')
+    call expect_value("pb_phi_model_builtin_name(-2^31) = ''", &
+                      pb_phi_model_builtin_name(-huge(k) - 1) == '')
+
+    ! --- inspection
+    version = -1
+    call pb_phi_model_info(unsetphi, version, nq, ierr=ierr)
+    call expect_failure('Phi model: info of an unset model', 'pb_phi_model_info', &
+                        PB_ERR_NULL_POINTER, 'model')
+    call check(version == -1, 'Phi model: failed info changed format_version to ' // &
+               istr(int(version, c_int64_t)))
+    call pb_phi_model_text(goodphi, 10, text, ierr)
+    call expect_failure('Phi model: text field 10', 'pb_phi_model_text', PB_ERR_OUT_OF_RANGE, &
+                        'field')
+    call check(text == '', 'Phi model: failed text is not ""')
+    call pb_phi_model_text(goodphi, -1, text, ierr)
+    call expect_failure('Phi model: text field -1', 'pb_phi_model_text', PB_ERR_OUT_OF_RANGE, &
+                        'field')
+    call pb_phi_model_text(unsetphi, PB_PHI_FIELD_NAME, text, ierr)
+    call expect_failure('Phi model: text of an unset model', 'pb_phi_model_text', &
+                        PB_ERR_NULL_POINTER, 'model')
+    call pb_phi_model_get_setup(goodphi, setup(1:PB_PHI_SETUP_COUNT - 1), ierr)
+    call expect_failure('Phi model: setup array one short', 'pb_phi_model_get_setup', &
+                        PB_ERR_BUFFER_TOO_SMALL, 'capacity')
+    call pb_phi_model_get_setup(goodphi, setup(1:0), ierr)
+    call expect_failure('Phi model: empty setup array', 'pb_phi_model_get_setup', &
+                        PB_ERR_BUFFER_TOO_SMALL, 'capacity')
+    call pb_phi_model_get_setup(unsetphi, setup, ierr)
+    call expect_failure('Phi model: setup of an unset model', 'pb_phi_model_get_setup', &
+                        PB_ERR_NULL_POINTER, 'model')
+    call pb_phi_model_quantity(goodphi, 0, holds, ierr=ierr)
+    call expect_failure('Phi model: quantity 0', qu, PB_ERR_OUT_OF_RANGE, 'quantity = -1')
+    call pb_phi_model_quantity(goodphi, PB_PHI_COUNT + 1, n_points=n_points, ierr=ierr)
+    call expect_failure('Phi model: quantity count + 1', qu, PB_ERR_OUT_OF_RANGE, 'quantity')
+    call pb_phi_model_quantity(goodphi, -huge(k) - 1, x_min=x_min, ierr=ierr)
+    call expect_failure('Phi model: quantity -2^31', qu, PB_ERR_OUT_OF_RANGE, 'quantity')
+    call pb_phi_model_quantity(unsetphi, PB_PHI_POROSITY, holds, ierr=ierr)
+    call expect_failure('Phi model: quantity of an unset model', qu, PB_ERR_NULL_POINTER, 'model')
+    p = -7
+    cov = -7
+    call pb_phi_model_params(goodphi, PB_PHI_K, p, cov, ierr)
+    call expect_failure('Phi model: params of K (not held)', pa, PB_ERR_OUT_OF_RANGE, &
+                        'no function')
+    call pb_phi_model_params(goodphi, 0, p, cov, ierr)
+    call expect_failure('Phi model: params of quantity 0', pa, PB_ERR_OUT_OF_RANGE, 'quantity')
+    call pb_phi_model_params(goodphi, PB_PHI_S0_CARMAN, p(1:2), cov, ierr)
+    call expect_failure('Phi model: params array of 2 for M4', pa, PB_ERR_BUFFER_TOO_SMALL, &
+                        'capacity')
+    call pb_phi_model_params(goodphi, PB_PHI_S0_CARMAN, p, small, ierr)
+    call expect_failure('Phi model: covariance 2 x 2 for M4', pa, PB_ERR_BUFFER_TOO_SMALL, &
+                        'covariance_capacity')
+    call pb_phi_model_params(goodphi, PB_PHI_S0_CARMAN, covariance=small, ierr=ierr)
+    call expect_failure('Phi model: covariance 2 x 2 alone', pa, PB_ERR_BUFFER_TOO_SMALL, &
+                        'covariance_capacity')
+    call pb_phi_model_params(unsetphi, PB_PHI_S0_CARMAN, p, cov, ierr)
+    call expect_failure('Phi model: params of an unset model', pa, PB_ERR_NULL_POINTER, 'model')
+    call check(all(p == -7) .and. all(cov == -7), 'Phi model: failed params wrote')
+    tall = -7
+    call pb_phi_model_params(goodphi, PB_PHI_S0_CARMAN, p, tall, ierr)
+    call expect_refusal('Phi model: covariance 9 x 1 for M4', PB_ERR_INVALID_ARGUMENT)
+    call check(all(p == -7) .and. all(tall == -7), 'Phi model: refused params wrote')
+
+    ! --- evaluation
+    values = -1
+    call pb_phi_model_eval(goodphi, nan, 0.6e-3_c_double, 0, values, ierr=ierr)
+    call expect_failure('Phi model: eval at NaN d_mean', ev, PB_ERR_INVALID_ARGUMENT, 'd_mean')
+    call pb_phi_model_eval(goodphi, 0.0_c_double, 0.6e-3_c_double, 0, values, ierr=ierr)
+    call expect_failure('Phi model: eval at d_mean 0', ev, PB_ERR_OUT_OF_RANGE, 'd_mean')
+    call pb_phi_model_eval(goodphi, -kd, 0.6e-3_c_double, 0, values, ierr=ierr)
+    call expect_failure('Phi model: eval at d_mean < 0', ev, PB_ERR_OUT_OF_RANGE, 'd_mean')
+    call pb_phi_model_eval(goodphi, kd, -1e-4_c_double, 0, values, ierr=ierr)
+    call expect_failure('Phi model: eval at sigma < 0', ev, PB_ERR_OUT_OF_RANGE, 'sigma')
+    call pb_phi_model_eval(goodphi, kd, inf, PB_PHI_EXTRAPOLATE, values, ierr=ierr)
+    call expect_failure('Phi model: eval at sigma Inf', ev, PB_ERR_INVALID_ARGUMENT, 'sigma')
+    call pb_phi_model_eval(goodphi, kd, 0.6e-3_c_double, 2, values, ierr=ierr)
+    call expect_failure('Phi model: eval flags 2', ev, PB_ERR_OUT_OF_RANGE, 'flags')
+    call pb_phi_model_eval(goodphi, kd, 1.5e-3_c_double, 0, values, ierr=ierr)
+    call expect_failure('Phi model: eval at 1.5 mm (outside the range)', ev, PB_ERR_OUT_OF_RANGE, &
+                        'PB_PHI_EXTRAPOLATE')
+    call pb_phi_model_eval(goodphi, kd, 0.6e-3_c_double, 0, values(1:PB_PHI_COUNT - 1), ierr=ierr)
+    call expect_failure('Phi model: values one short', ev, PB_ERR_BUFFER_TOO_SMALL, 'capacity')
+    call pb_phi_model_eval(goodphi, kd, 0.6e-3_c_double, 0, values, sd(1:PB_PHI_COUNT - 1), &
+                           ierr=ierr)
+    call expect_failure('Phi model: sd one short', ev, PB_ERR_BUFFER_TOO_SMALL, 'capacity')
+    call pb_phi_model_eval(goodphi, kd, 0.6e-3_c_double, 0, values, &
+                           value_flags=vflags(1:PB_PHI_COUNT - 1), ierr=ierr)
+    call expect_failure('Phi model: value_flags one short', ev, PB_ERR_BUFFER_TOO_SMALL, &
+                        'capacity')
+    call pb_phi_model_eval(goodphi, kd, 0.6e-3_c_double, 0, values(1:0), ierr=ierr)
+    call expect_failure('Phi model: empty values', ev, PB_ERR_BUFFER_TOO_SMALL, 'capacity')
+    call pb_phi_model_eval(unsetphi, kd, 0.6e-3_c_double, 0, values, ierr=ierr)
+    call expect_failure('Phi model: eval of an unset model', ev, PB_ERR_NULL_POINTER, 'model')
+    call check(all(values == -1), 'Phi model: a failed eval wrote')
+
+    ! --- closures
+    closure = -1
+    call pb_phi_model_closure(goodphi, 8, kd, 0.6e-3_c_double, 0, mu, rho, u, closure, ierr=ierr)
+    call expect_failure('Phi model: closure law 8', cl, PB_ERR_OUT_OF_RANGE, 'law')
+    call pb_phi_model_closure(goodphi, -1, kd, 0.6e-3_c_double, 0, mu, rho, u, closure, ierr=ierr)
+    call expect_failure('Phi model: closure law -1', cl, PB_ERR_OUT_OF_RANGE, 'law')
+    call pb_phi_model_closure(goodphi, PB_LAW_NETWORK_ERGUN, kd, 0.6e-3_c_double, 0, mu, rho, u, &
+                              closure, ierr=ierr)
+    call expect_failure('Phi model: network law without K (paper-A)', cl, PB_ERR_UNSUPPORTED, &
+                        'no function for K')
+    call pb_phi_model_builtin('paper-B', paper_b, ierr)
+    call require_ok('pb_phi_model_builtin(paper-B)')
+    call pb_phi_model_closure(paper_b, PB_LAW_ERGUN, kd, 0.6e-3_c_double, 0, mu, rho, u, &
+                              closure, ierr=ierr)
+    call expect_failure('Phi model: Ergun without a porosity (paper-B)', cl, PB_ERR_UNSUPPORTED, &
+                        'porosity')
+    call pb_phi_model_closure(paper_b, PB_LAW_KOZENY_CARMAN_PAPER, kd, 0.6e-3_c_double, 0, mu, &
+                              rho, u, closure, ierr=ierr)
+    call expect_failure('Phi model: paper Kozeny-Carman without a porosity (paper-B)', cl, &
+                        PB_ERR_UNSUPPORTED, 'porosity')
+    call pb_phi_model_destroy(paper_b)
+    call pb_phi_model_closure(goodphi, PB_LAW_ERGUN, kd, 0.6e-3_c_double, 0, 0.0_c_double, rho, &
+                              u, closure, ierr=ierr)
+    call expect_failure('Phi model: closure mu = 0', cl, PB_ERR_OUT_OF_RANGE, 'mu')
+    call pb_phi_model_closure(goodphi, PB_LAW_ERGUN, kd, 0.6e-3_c_double, 0, mu, nan, u, &
+                              closure, ierr=ierr)
+    call expect_failure('Phi model: closure NaN rho', cl, PB_ERR_INVALID_ARGUMENT, 'rho')
+    call pb_phi_model_closure(goodphi, PB_LAW_ERGUN, kd, 0.6e-3_c_double, 0, mu, rho, -inf, &
+                              closure, ierr=ierr)
+    call expect_failure('Phi model: closure velocity -Inf', cl, PB_ERR_INVALID_ARGUMENT, &
+                        'velocity')
+    call pb_phi_model_closure(goodphi, PB_LAW_ERGUN, kd, 2e-3_c_double, 0, mu, rho, u, closure, &
+                              ierr=ierr)
+    call expect_failure('Phi model: closure at 2 mm (outside the range)', cl, &
+                        PB_ERR_OUT_OF_RANGE, 'PB_PHI_EXTRAPOLATE')
+    call pb_phi_model_closure(goodphi, PB_LAW_ERGUN, kd, nan, 0, mu, rho, u, closure, ierr=ierr)
+    call expect_failure('Phi model: closure NaN sigma', cl, PB_ERR_INVALID_ARGUMENT, 'sigma')
+    call pb_phi_model_closure(goodphi, PB_LAW_ERGUN, 0.0_c_double, 0.6e-3_c_double, 0, mu, rho, &
+                              u, closure, ierr=ierr)
+    call expect_failure('Phi model: closure d_mean 0', cl, PB_ERR_OUT_OF_RANGE, 'd_mean')
+    call pb_phi_model_closure(goodphi, PB_LAW_ERGUN, kd, 0.6e-3_c_double, 3, mu, rho, u, &
+                              closure, ierr=ierr)
+    call expect_failure('Phi model: closure flags 3', cl, PB_ERR_OUT_OF_RANGE, 'flags')
+    call pb_phi_model_closure(goodphi, PB_LAW_ERGUN, kd, 0.6e-3_c_double, 0, mu, rho, u, &
+                              closure(1:PB_CLOSURE_COUNT - 1), ierr=ierr)
+    call expect_failure('Phi model: closure values one short', cl, PB_ERR_BUFFER_TOO_SMALL, &
+                        'capacity')
+    call pb_phi_model_closure(unsetphi, PB_LAW_ERGUN, kd, 0.6e-3_c_double, 0, mu, rho, u, &
+                              closure, ierr=ierr)
+    call expect_failure('Phi model: closure of an unset model', cl, PB_ERR_NULL_POINTER, 'model')
+    call check(all(closure == -1), 'Phi model: a failed closure wrote')
+
+    ! --- closures of many cells (the first bad cell is named, 0-based as in C)
+    dm = kd
+    sg = [0.1e-3_c_double, 3e-3_c_double, 0.2e-3_c_double]
+    out = 5
+    call pb_phi_model_closure_cells(goodphi, PB_LAW_ERGUN, dm, sg, 0, out, ierr=ierr)
+    call expect_failure('Phi model: cell 1 outside the range', cc, PB_ERR_OUT_OF_RANGE, 'cell 1')
+    sg(2) = -1
+    call pb_phi_model_closure_cells(goodphi, PB_LAW_ERGUN, dm, sg, 0, out, ierr=ierr)
+    call expect_failure('Phi model: cell 1 sigma < 0', cc, PB_ERR_OUT_OF_RANGE, 'sigma[1]')
+    sg(2) = nan
+    call pb_phi_model_closure_cells(goodphi, PB_LAW_ERGUN, dm, sg, 0, out, ierr=ierr)
+    call expect_failure('Phi model: cell 1 NaN sigma', cc, PB_ERR_INVALID_ARGUMENT, 'sigma[1]')
+    sg(2) = 0.3e-3_c_double
+    dm(3) = inf
+    call pb_phi_model_closure_cells(goodphi, PB_LAW_ERGUN, dm, sg, 0, out, ierr=ierr)
+    call expect_failure('Phi model: cell 2 Inf d_mean', cc, PB_ERR_INVALID_ARGUMENT, 'd_mean[2]')
+    dm(3) = 0
+    call pb_phi_model_closure_cells(goodphi, PB_LAW_ERGUN, dm, sg, 0, out, ierr=ierr)
+    call expect_failure('Phi model: cell 2 d_mean 0', cc, PB_ERR_OUT_OF_RANGE, 'd_mean[2]')
+    dm = kd
+    call pb_phi_model_closure_cells(goodphi, 8, dm, sg, 0, out, ierr=ierr)
+    call expect_failure('Phi model: cells law 8', cc, PB_ERR_OUT_OF_RANGE, 'law')
+    call pb_phi_model_closure_cells(goodphi, PB_LAW_ERGUN, dm, sg, -1, out, ierr=ierr)
+    call expect_failure('Phi model: cells flags -1', cc, PB_ERR_OUT_OF_RANGE, 'flags')
+    call pb_phi_model_closure_cells(goodphi, PB_LAW_NETWORK_MACDONALD_ROUGH, dm, sg, 0, out, &
+                                    ierr=ierr)
+    call expect_failure('Phi model: cells, network law without K', cc, PB_ERR_UNSUPPORTED, 'K')
+    call pb_phi_model_closure_cells(goodphi, PB_LAW_ERGUN, dm, sg, 0, ierr=ierr)
+    call expect_failure('Phi model: cells without an output array', cc, PB_ERR_NULL_POINTER, &
+                        'cell_flags')
+    call pb_phi_model_closure_cells(unsetphi, PB_LAW_ERGUN, dm, sg, 0, out, ierr=ierr)
+    call expect_failure('Phi model: cells of an unset model', cc, PB_ERR_NULL_POINTER, 'model')
+    call check(all(out == 5), 'Phi model: failed cells wrote')
+    ! extrapolated until Eq. 11's porosity leaves (0, 1): that cell NaN and flagged, the others
+    ! written
+    sg(2) = 30e-3_c_double
+    cflags = -1
+    out2 = 5
+    call pb_phi_model_closure_cells(goodphi, PB_LAW_ERGUN, dm, sg, PB_PHI_EXTRAPOLATE, out, &
+                                    porosity=out2, cell_flags=cflags, ierr=ierr)
+    call expect_failure('Phi model: cell 1 extrapolated outside the law', cc, &
+                        PB_ERR_OUT_OF_RANGE, 'cell 1')
+    if (.not. probing) then
+      call check(ieee_is_nan(out(2)) .and. cflags(2) == ior(PB_PHI_VALUE_EXTRAPOLATED, &
+                                                              PB_PHI_VALUE_INVALID), &
+                 'Phi model: the invalid cell is not NaN and flagged invalid')
+      call check(cflags(1) == 0 .and. cflags(3) == 0 .and. out(1) > 0 .and. out(3) > 0 .and. &
+                 out2(1) > 0 .and. out2(1) < 1, 'Phi model: the valid cells were not written')
+    end if
+    ! refused by the binding (sizes), C not called
+    out = 5
+    sg = 0.2e-3_c_double
+    call pb_phi_model_closure_cells(goodphi, PB_LAW_ERGUN, dm, sg(1:2), 0, out, ierr=ierr)
+    call expect_refusal('Phi model: size(sigma) /= size(d_mean)', PB_ERR_INVALID_ARGUMENT)
+    call pb_phi_model_closure_cells(goodphi, PB_LAW_ERGUN, dm, sg, 0, out, f=out2(1:2), ierr=ierr)
+    call expect_refusal('Phi model: f shorter than the cells', PB_ERR_BUFFER_TOO_SMALL)
+    call pb_phi_model_closure_cells(goodphi, PB_LAW_ERGUN, dm, sg, 0, cell_flags=cflags(1:1), &
+                                    ierr=ierr)
+    call expect_refusal('Phi model: cell_flags shorter than the cells', PB_ERR_BUFFER_TOO_SMALL)
+    call check(all(out == 5), 'Phi model: refused cells wrote')
+
+    ! --- the builder (goodbuilder must stay as it is: one function, name "builder", seeds 3)
+    call pb_phi_model_create(0.0_c_double, badphi, ierr)
+    call expect_failure('Phi model: create with d_mean 0', cr, PB_ERR_OUT_OF_RANGE, 'd_mean')
+    call pb_phi_model_create(-kd, badphi, ierr)
+    call expect_failure('Phi model: create with d_mean < 0', cr, PB_ERR_OUT_OF_RANGE, 'd_mean')
+    call pb_phi_model_create(nan, badphi, ierr)
+    call expect_failure('Phi model: create with NaN d_mean', cr, PB_ERR_INVALID_ARGUMENT, 'd_mean')
+    call pb_phi_model_create(inf, badphi, ierr)
+    call expect_failure('Phi model: create with Inf d_mean', cr, PB_ERR_INVALID_ARGUMENT, 'd_mean')
+    call pb_phi_model_set_text(goodbuilder, PB_PHI_FIELD_ORIGIN, 'x', ierr)
+    call expect_failure('Phi model: set the origin', st, PB_ERR_OUT_OF_RANGE, 'ORIGIN')
+    call pb_phi_model_set_text(goodbuilder, 10, 'x', ierr)
+    call expect_failure('Phi model: set text field 10', st, PB_ERR_OUT_OF_RANGE, 'field')
+    call pb_phi_model_set_text(goodbuilder, PB_PHI_FIELD_SOURCE_SHA256, 'abc', ierr)
+    call expect_failure('Phi model: SHA-256 "abc"', st, PB_ERR_INVALID_ARGUMENT, 'SHA-256')
+    call pb_phi_model_set_text(goodbuilder, PB_PHI_FIELD_SOURCE_SHA256, repeat('g', 64), ierr)
+    call expect_failure('Phi model: SHA-256 of g', st, PB_ERR_INVALID_ARGUMENT, 'SHA-256')
+    call pb_phi_model_set_text(goodbuilder, PB_PHI_FIELD_NAME, 'a' // achar(10) // 'b', ierr)
+    call expect_failure('Phi model: name with a line feed', st, PB_ERR_INVALID_ARGUMENT, &
+                        'control character')
+    call pb_phi_model_set_text(goodbuilder, PB_PHI_FIELD_DESCRIPTION, repeat('d', 4097), ierr)
+    call expect_failure('Phi model: description of 4097 bytes', st, PB_ERR_OUT_OF_RANGE, '4097')
+    call pb_phi_model_set_text(unsetphi, PB_PHI_FIELD_NAME, 'x', ierr)
+    call expect_failure('Phi model: set text of an unset model', st, PB_ERR_NULL_POINTER, 'model')
+    call pb_phi_model_set_text(goodbuilder, PB_PHI_FIELD_NAME, 'bu' // achar(0) // 'ilder', ierr)
+    call expect_refusal('Phi model: NUL in the name', PB_ERR_INVALID_ARGUMENT)
+    call pb_phi_model_set_setup(goodbuilder, PB_PHI_SETUP_D_MEAN, 1e-3_c_double, ierr)
+    call expect_failure('Phi model: set the setup d_mean', ss, PB_ERR_OUT_OF_RANGE, &
+                        'PB_PHI_SETUP_D_MEAN')
+    call pb_phi_model_set_setup(goodbuilder, PB_PHI_SETUP_SEEDS, 2.5_c_double, ierr)
+    call expect_failure('Phi model: 2.5 seeds', ss, PB_ERR_OUT_OF_RANGE, 'value')
+    call pb_phi_model_set_setup(goodbuilder, PB_PHI_SETUP_SEEDS, 0.0_c_double, ierr)
+    call expect_failure('Phi model: 0 seeds', ss, PB_ERR_OUT_OF_RANGE, 'value')
+    call pb_phi_model_set_setup(goodbuilder, PB_PHI_SETUP_POROSITY, 1.5_c_double, ierr)
+    call expect_failure('Phi model: setup porosity 1.5', ss, PB_ERR_OUT_OF_RANGE, 'value')
+    call pb_phi_model_set_setup(goodbuilder, PB_PHI_SETUP_EXPANSION_FACTOR, inf, ierr)
+    call expect_failure('Phi model: setup expansion factor Inf', ss, PB_ERR_INVALID_ARGUMENT, &
+                        'value')
+    call pb_phi_model_set_setup(goodbuilder, 0, 1.0_c_double, ierr)
+    call expect_failure('Phi model: setup index 0', ss, PB_ERR_OUT_OF_RANGE, 'index = -1')
+    call pb_phi_model_set_setup(goodbuilder, PB_PHI_SETUP_COUNT + 1, 1.0_c_double, ierr)
+    call expect_failure('Phi model: setup index count + 1', ss, PB_ERR_OUT_OF_RANGE, 'index')
+    call pb_phi_model_set_setup(unsetphi, PB_PHI_SETUP_SEEDS, 1.0_c_double, ierr)
+    call expect_failure('Phi model: set setup of an unset model', ss, PB_ERR_NULL_POINTER, 'model')
+    ! functions from a fit: a fit of M1 only
+    do k = 1, 4
+      x(k) = k
+      y(k) = k
+    end do
+    y(4) = 4.5_c_double
+    call pb_fit_models(x(1:4), y(1:4), 1_c_int32_t, line_fit, ierr)
+    call require_ok('pb_fit_models (M1 only)')
+    call pb_phi_model_add_fit(goodbuilder, PB_PHI_POROSITY, line_fit, PB_MODEL_M2, 1e-3_c_double, &
+                              ierr)
+    call expect_failure('Phi model: add M2 of a fit of M1 only', ad, PB_ERR_OUT_OF_RANGE, &
+                        'not fitted')
+    call pb_phi_model_add_fit(goodbuilder, PB_PHI_COUNT + 1, line_fit, PB_MODEL_BEST, &
+                              1e-3_c_double, ierr)
+    call expect_failure('Phi model: add a fit as quantity count + 1', ad, PB_ERR_OUT_OF_RANGE, &
+                        'quantity')
+    call pb_phi_model_add_fit(goodbuilder, 0, line_fit, PB_MODEL_BEST, 1e-3_c_double, ierr)
+    call expect_failure('Phi model: add a fit as quantity 0', ad, PB_ERR_OUT_OF_RANGE, 'quantity')
+    call pb_phi_model_add_fit(goodbuilder, PB_PHI_POROSITY, line_fit, PB_MODEL_BEST, &
+                              0.0_c_double, ierr)
+    call expect_failure('Phi model: add a fit with x_unit 0', ad, PB_ERR_OUT_OF_RANGE, 'x_unit')
+    call pb_phi_model_add_fit(goodbuilder, PB_PHI_POROSITY, line_fit, PB_MODEL_BEST, nan, ierr)
+    call expect_failure('Phi model: add a fit with NaN x_unit', ad, PB_ERR_INVALID_ARGUMENT, &
+                        'x_unit')
+    call pb_phi_model_add_fit(goodbuilder, PB_PHI_POROSITY, line_fit, 7, 1e-3_c_double, ierr)
+    call expect_failure('Phi model: add model 7 of a fit', ad, PB_ERR_OUT_OF_RANGE, 'model = 7')
+    call pb_phi_model_add_fit(goodbuilder, PB_PHI_POROSITY, unsetfit, PB_MODEL_BEST, &
+                              1e-3_c_double, ierr)
+    call expect_failure('Phi model: add an unset fit', ad, PB_ERR_NULL_POINTER, 'fit')
+    call pb_phi_model_add_fit(unsetphi, PB_PHI_POROSITY, line_fit, PB_MODEL_BEST, 1e-3_c_double, &
+                              ierr)
+    call expect_failure('Phi model: add a fit to an unset model', ad, PB_ERR_NULL_POINTER, 'model')
+    call pb_fit_destroy(line_fit)
+    ! functions from printed parameters
+    cov = reshape([1.0_c_double, 0.0_c_double, 0.0_c_double, 0.0_c_double, -1.0_c_double, &
+                   0.0_c_double, 0.0_c_double, 0.0_c_double, 1.0_c_double], [3, 3])
+    call pb_phi_model_add_function(goodbuilder, PB_PHI_POROSITY, PB_MODEL_M4, eq19(1:2), &
+                                   1e-3_c_double, 0.0_c_double, 1.15_c_double, 0_c_int64_t, &
+                                   ierr=ierr)
+    call expect_failure('Phi model: 2 parameters for M4', af, PB_ERR_OUT_OF_RANGE, 'n_params')
+    call pb_phi_model_add_function(goodbuilder, PB_PHI_POROSITY, PB_MODEL_M4, eq19, &
+                                   1e-3_c_double, 0.0_c_double, 1.15_c_double, 0_c_int64_t, cov, &
+                                   ierr)
+    call expect_failure('Phi model: covariance not positive definite', af, &
+                        PB_ERR_INVALID_ARGUMENT, 'positive definite')
+    cov = reshape([1.0_c_double, 0.5_c_double, 0.0_c_double, 0.0_c_double, 1.0_c_double, &
+                   0.0_c_double, 0.0_c_double, 0.0_c_double, 1.0_c_double], [3, 3])
+    call pb_phi_model_add_function(goodbuilder, PB_PHI_POROSITY, PB_MODEL_M4, eq19, &
+                                   1e-3_c_double, 0.0_c_double, 1.15_c_double, 0_c_int64_t, cov, &
+                                   ierr)
+    call expect_failure('Phi model: covariance not symmetric', af, PB_ERR_INVALID_ARGUMENT, &
+                        'not symmetric')
+    cov(2, 1) = nan
+    call pb_phi_model_add_function(goodbuilder, PB_PHI_POROSITY, PB_MODEL_M4, eq19, &
+                                   1e-3_c_double, 0.0_c_double, 1.15_c_double, 0_c_int64_t, cov, &
+                                   ierr)
+    call expect_failure('Phi model: NaN in the covariance', af, PB_ERR_INVALID_ARGUMENT, &
+                        'covariance')
+    call pb_phi_model_add_function(goodbuilder, PB_PHI_POROSITY, PB_MODEL_M4, eq19, &
+                                   1e-3_c_double, 1.15_c_double, 0.0_c_double, 0_c_int64_t, &
+                                   ierr=ierr)
+    call expect_failure('Phi model: x_min > x_max', af, PB_ERR_OUT_OF_RANGE, 'x_min')
+    call pb_phi_model_add_function(goodbuilder, PB_PHI_POROSITY, PB_MODEL_M5, eq19, &
+                                   1e-3_c_double, 0.0_c_double, 1.15_c_double, 0_c_int64_t, &
+                                   ierr=ierr)
+    call expect_failure('Phi model: M5 from x_min = 0', af, PB_ERR_OUT_OF_RANGE, 'x_min')
+    call pb_phi_model_add_function(goodbuilder, PB_PHI_POROSITY, PB_MODEL_M4, &
+                                   [1001.0_c_double, -9.6_c_double, 0.0_c_double], &
+                                   1e-3_c_double, 0.0_c_double, 1.15_c_double, 0_c_int64_t, &
+                                   ierr=ierr)
+    call expect_failure('Phi model: M4 with p3 = 0', af, PB_ERR_INVALID_ARGUMENT, 'params[2]')
+    call pb_phi_model_add_function(goodbuilder, PB_PHI_POROSITY, PB_MODEL_M4, &
+                                   [1001.0_c_double, nan, 2.0_c_double], 1e-3_c_double, &
+                                   0.0_c_double, 1.15_c_double, 0_c_int64_t, ierr=ierr)
+    call expect_failure('Phi model: NaN parameter', af, PB_ERR_INVALID_ARGUMENT, 'params[1]')
+    call pb_phi_model_add_function(goodbuilder, PB_PHI_POROSITY, PB_MODEL_M4, eq19, &
+                                   0.0_c_double, 0.0_c_double, 1.15_c_double, 0_c_int64_t, &
+                                   ierr=ierr)
+    call expect_failure('Phi model: function with x_unit 0', af, PB_ERR_OUT_OF_RANGE, 'x_unit')
+    call pb_phi_model_add_function(goodbuilder, PB_PHI_POROSITY, PB_MODEL_M4, eq19, &
+                                   1e-3_c_double, 0.0_c_double, 1.15_c_double, -1_c_int64_t, &
+                                   ierr=ierr)
+    call expect_failure('Phi model: n_points -1', af, PB_ERR_OUT_OF_RANGE, 'n_points')
+    call pb_phi_model_add_function(goodbuilder, PB_PHI_POROSITY, 7, eq19, 1e-3_c_double, &
+                                   0.0_c_double, 1.15_c_double, 0_c_int64_t, ierr=ierr)
+    call expect_failure('Phi model: function of model 7', af, PB_ERR_OUT_OF_RANGE, 'model = 7')
+    call pb_phi_model_add_function(goodbuilder, PB_PHI_POROSITY, PB_MODEL_BEST, eq19, &
+                                   1e-3_c_double, 0.0_c_double, 1.15_c_double, 0_c_int64_t, &
+                                   ierr=ierr)
+    call expect_failure('Phi model: function of PB_MODEL_BEST', af, PB_ERR_OUT_OF_RANGE, &
+                        'model = 0')
+    call pb_phi_model_add_function(goodbuilder, PB_PHI_COUNT + 1, PB_MODEL_M4, eq19, &
+                                   1e-3_c_double, 0.0_c_double, 1.15_c_double, 0_c_int64_t, &
+                                   ierr=ierr)
+    call expect_failure('Phi model: function as quantity count + 1', af, PB_ERR_OUT_OF_RANGE, &
+                        'quantity')
+    call pb_phi_model_add_function(goodbuilder, PB_PHI_POROSITY, PB_MODEL_M4, p(1:0), &
+                                   1e-3_c_double, 0.0_c_double, 1.15_c_double, 0_c_int64_t, &
+                                   ierr=ierr)
+    call expect_failure('Phi model: no parameters for M4', af, PB_ERR_OUT_OF_RANGE, 'n_params')
+    call pb_phi_model_add_function(unsetphi, PB_PHI_POROSITY, PB_MODEL_M4, eq19, &
+                                   1e-3_c_double, 0.0_c_double, 1.15_c_double, 0_c_int64_t, &
+                                   ierr=ierr)
+    call expect_failure('Phi model: function for an unset model', af, PB_ERR_NULL_POINTER, 'model')
+    wide = 0
+    call pb_phi_model_add_function(goodbuilder, PB_PHI_POROSITY, PB_MODEL_M4, eq19, &
+                                   1e-3_c_double, 0.0_c_double, 1.15_c_double, 0_c_int64_t, &
+                                   wide, ierr)
+    call expect_refusal('Phi model: covariance 3 x 2 for 3 parameters', PB_ERR_INVALID_ARGUMENT)
+    ! writing
+    path = tmp_path('bad_write.json')
+    call pb_phi_model_create(kd, empty_model, ierr)
+    call require_ok('pb_phi_model_create (empty)')
+    call pb_phi_model_write(empty_model, path, ierr)
+    call expect_failure('Phi model: write a model without functions', wr, PB_ERR_OUT_OF_RANGE, &
+                        'no function')
+    call check(.not. file_exists(path), 'Phi model: a refused write wrote ' // path)
+    call pb_phi_model_destroy(empty_model)
+    call pb_phi_model_write(goodbuilder, nowhere, ierr)
+    call expect_failure('Phi model: write into a missing folder', wr, PB_ERR_IO, nowhere)
+    call pb_phi_model_write(goodbuilder, '', ierr)
+    call expect_failure('Phi model: write to an empty path', wr, PB_ERR_INVALID_ARGUMENT, 'path')
+    call pb_phi_model_write(unsetphi, path, ierr)
+    call expect_failure('Phi model: write an unset model', wr, PB_ERR_NULL_POINTER, 'model')
+    call pb_phi_model_write(goodbuilder, path // achar(0), ierr)
+    call expect_refusal('Phi model: NUL in the output path', PB_ERR_INVALID_ARGUMENT)
+    call check(.not. file_exists(path), 'Phi model: a refused write wrote ' // path)
+
+    ! --- the lists
+    power = -99
+    call pb_phi_quantity_length_power(0, power, ierr)
+    call expect_failure('Phi model: length power of quantity 0', 'pb_phi_quantity_length_power', &
+                        PB_ERR_OUT_OF_RANGE, 'quantity')
+    call pb_phi_quantity_length_power(PB_PHI_COUNT + 1, power, ierr)
+    call expect_failure('Phi model: length power of quantity count + 1', &
+                        'pb_phi_quantity_length_power', PB_ERR_OUT_OF_RANGE, 'quantity')
+    call check(power == -99, 'Phi model: a failed length power changed the power')
+    call expect_value("pb_phi_quantity_key(0) = ''", pb_phi_quantity_key(0) == '')
+    call expect_value("pb_phi_quantity_key(count + 1) = ''", &
+                      pb_phi_quantity_key(PB_PHI_COUNT + 1) == '')
+    call expect_value("pb_phi_quantity_unit(-1) = ''", pb_phi_quantity_unit(-1) == '')
+    call expect_value("pb_phi_quantity_unit(count + 1) = ''", &
+                      pb_phi_quantity_unit(PB_PHI_COUNT + 1) == '')
+    call expect_value("pb_phi_setup_key(0) = ''", pb_phi_setup_key(0) == '')
+    call expect_value("pb_phi_setup_key(count + 1) = ''", &
+                      pb_phi_setup_key(PB_PHI_SETUP_COUNT + 1) == '')
+    call expect_value("pb_phi_setup_unit(0) = ''", pb_phi_setup_unit(0) == '')
+    call expect_value("pb_phi_setup_unit(-2^31) = ''", pb_phi_setup_unit(-huge(k) - 1) == '')
+
+    ! --- pb_fit_covariance (goodfit: the wiggled quadratic, M2 the best of it)
+    cov = -7
+    call pb_fit_covariance(goodfit, 7, cov, ierr)
+    call expect_failure('fit: covariance of model 7', fc, PB_ERR_OUT_OF_RANGE, 'model')
+    call pb_fit_covariance(goodfit, -1, cov, ierr)
+    call expect_failure('fit: covariance of model -1', fc, PB_ERR_OUT_OF_RANGE, 'model')
+    call pb_fit_covariance(goodfit, PB_MODEL_M2, small, ierr)
+    call expect_failure('fit: covariance 2 x 2 for M2', fc, PB_ERR_BUFFER_TOO_SMALL, 'capacity')
+    call pb_fit_covariance(goodfit, PB_MODEL_M2, cov(1:0, 1:0), ierr)
+    call expect_failure('fit: covariance 0 x 0 for M2', fc, PB_ERR_BUFFER_TOO_SMALL, 'capacity')
+    call pb_fit_covariance(unsetfit, PB_MODEL_M2, cov, ierr)
+    call expect_failure('unset fit: covariance', fc, PB_ERR_NULL_POINTER, 'fit')
+    call check(all(cov == -7), 'fit: a failed covariance wrote')
+    tall = -7
+    call pb_fit_covariance(goodfit, PB_MODEL_M2, tall, ierr)
+    call expect_refusal('fit: covariance 9 x 1 for M2', PB_ERR_INVALID_ARGUMENT)
+    call check(all(tall == -7), 'fit: a refused covariance wrote')
+    do k = 1, 4
+      x(k) = k
+      y(k) = k
+    end do
+    y(4) = 4.5_c_double
+    call pb_fit_models(x(1:4), y(1:4), 1_c_int32_t, line_fit, ierr)
+    call require_ok('pb_fit_models (M1 only, covariance)')
+    call pb_fit_covariance(line_fit, PB_MODEL_M3, cov, ierr)
+    call expect_failure('fit: covariance of a model not fitted', fc, PB_ERR_OUT_OF_RANGE, &
+                        'not fitted')
+    call pb_fit_destroy(line_fit)
+  end subroutine test_bad_phi_inputs
+
+  ! ---------------------------------------------------------------------------------------
   ! bad-input matrix: beds and the Radius Expansion Method
   ! ---------------------------------------------------------------------------------------
 
@@ -3784,6 +4876,7 @@ contains
     character(len=*), parameter :: ptmr_dead = 'result is not a live pb_ptm_result'
     character(len=*), parameter :: pore_dead = 'options is not a live pb_pore_options'
     character(len=*), parameter :: porer_dead = 'result is not a live pb_pore_result'
+    character(len=*), parameter :: phi_dead = 'model is not a live pb_phi_model'
     type(pb_psd) :: psd, dead_psd
     type(pb_fit) :: fit, dead_fit
     type(pb_bed) :: bed, dead_bed, lattice, pore_lattice
@@ -3792,7 +4885,11 @@ contains
     type(pb_ptm_result) :: ptmr, dead_ptmr
     type(pb_pore_options) :: pore, dead_pore
     type(pb_pore_result) :: porer, dead_porer
+    type(pb_phi_model) :: phi, dead_phi, live_phi
     type(pb_direct_t) :: props
+    real(c_double) :: phi_values(PB_PHI_COUNT), setup(PB_PHI_SETUP_COUNT), cov(3, 3), cells(2)
+    integer(c_int32_t) :: nq
+    logical :: holds
     real(c_double) :: x(25), y(25), p(4), f(25), stats(PB_FIT_STAT_COUNT)
     real(c_double) :: buf(n_f), values(PB_CLOSURE_COUNT), v(PB_BED_COUNT), report(PB_REM_REPORT_COUNT)
     real(c_double) :: c2(3, 2), r2(3), counts(4), value, tau(3, 2), summary(PB_PTM_SUMMARY_COUNT)
@@ -3863,6 +4960,18 @@ contains
     call pb_fit_sensitivity(dead_fit, PB_MODEL_M2, 0.05_c_double, x, f, ierr)
     call expect_failure('destroyed fit: sensitivity', 'pb_fit_sensitivity', &
                         PB_ERR_INVALID_HANDLE, fit_dead)
+    cov = -7
+    call pb_fit_covariance(dead_fit, PB_MODEL_M2, cov, ierr)
+    call expect_failure('destroyed fit: covariance', 'pb_fit_covariance', PB_ERR_INVALID_HANDLE, &
+                        fit_dead)
+    if (.not. probing) call check(all(cov == -7), 'destroyed fit: covariance written')
+    call pb_phi_model_create(d_mean, live_phi, ierr)
+    call require_ok('pb_phi_model_create (for a destroyed fit)')
+    call pb_phi_model_add_fit(live_phi, PB_PHI_POROSITY, dead_fit, PB_MODEL_M2, 1e-3_c_double, &
+                              ierr)
+    call expect_failure('destroyed fit: added to a live Phi model', 'pb_phi_model_add_fit', &
+                        PB_ERR_INVALID_HANDLE, fit_dead)
+    call pb_phi_model_destroy(live_phi)
     call pb_fit_destroy(dead_fit)
     call expect_value('destroyed fit: destroyed again', .not. c_associated(dead_fit%ptr))
 
@@ -4056,6 +5165,64 @@ contains
     call pb_pore_result_destroy(dead_porer)
     call expect_value('destroyed pore result: destroyed again', .not. c_associated(dead_porer%ptr))
     call pb_bed_destroy(pore_lattice)
+
+    ! --- pb_phi_model
+    call pb_phi_model_builtin('paper-A', phi, ierr)
+    call require_ok('pb_phi_model_builtin (to destroy)')
+    dead_phi = phi
+    call pb_phi_model_destroy(phi)
+    call pb_phi_model_info(dead_phi, n_quantities=nq, ierr=ierr)
+    call expect_failure('destroyed Phi model: info', 'pb_phi_model_info', PB_ERR_INVALID_HANDLE, &
+                        phi_dead)
+    call pb_phi_model_text(dead_phi, PB_PHI_FIELD_NAME, note, ierr)
+    call expect_failure('destroyed Phi model: text', 'pb_phi_model_text', PB_ERR_INVALID_HANDLE, &
+                        phi_dead)
+    call pb_phi_model_get_setup(dead_phi, setup, ierr)
+    call expect_failure('destroyed Phi model: setup', 'pb_phi_model_get_setup', &
+                        PB_ERR_INVALID_HANDLE, phi_dead)
+    call pb_phi_model_quantity(dead_phi, PB_PHI_POROSITY, holds, ierr=ierr)
+    call expect_failure('destroyed Phi model: quantity', 'pb_phi_model_quantity', &
+                        PB_ERR_INVALID_HANDLE, phi_dead)
+    call pb_phi_model_params(dead_phi, PB_PHI_POROSITY, p(1:3), cov, ierr)
+    call expect_failure('destroyed Phi model: params', 'pb_phi_model_params', &
+                        PB_ERR_INVALID_HANDLE, phi_dead)
+    phi_values = -1
+    call pb_phi_model_eval(dead_phi, d_mean, sigma, 0, phi_values, ierr=ierr)
+    call expect_failure('destroyed Phi model: eval', 'pb_phi_model_eval', PB_ERR_INVALID_HANDLE, &
+                        phi_dead)
+    call pb_phi_model_closure(dead_phi, PB_LAW_ERGUN, d_mean, sigma, 0, 1e-3_c_double, &
+                              998.2_c_double, 0.01_c_double, values, ierr=ierr)
+    call expect_failure('destroyed Phi model: closure', 'pb_phi_model_closure', &
+                        PB_ERR_INVALID_HANDLE, phi_dead)
+    cells = -1
+    call pb_phi_model_closure_cells(dead_phi, PB_LAW_ERGUN, [d_mean, d_mean], [sigma, sigma], 0, &
+                                    cells, ierr=ierr)
+    call expect_failure('destroyed Phi model: cells', 'pb_phi_model_closure_cells', &
+                        PB_ERR_INVALID_HANDLE, phi_dead)
+    if (.not. probing) call check(all(phi_values == -1) .and. all(cells == -1), &
+                                  'destroyed Phi model: a refused call wrote')
+    call pb_phi_model_set_text(dead_phi, PB_PHI_FIELD_NAME, 'x', ierr)
+    call expect_failure('destroyed Phi model: set text', 'pb_phi_model_set_text', &
+                        PB_ERR_INVALID_HANDLE, phi_dead)
+    call pb_phi_model_set_setup(dead_phi, PB_PHI_SETUP_SEEDS, 1.0_c_double, ierr)
+    call expect_failure('destroyed Phi model: set setup', 'pb_phi_model_set_setup', &
+                        PB_ERR_INVALID_HANDLE, phi_dead)
+    call pb_phi_model_add_fit(dead_phi, PB_PHI_POROSITY, goodfit, PB_MODEL_M2, 1e-3_c_double, &
+                              ierr)
+    call expect_failure('destroyed Phi model: add a fit', 'pb_phi_model_add_fit', &
+                        PB_ERR_INVALID_HANDLE, phi_dead)
+    call pb_phi_model_add_function(dead_phi, PB_PHI_POROSITY, PB_MODEL_M1, &
+                                   [0.41_c_double, 0.0_c_double], 1e-3_c_double, 0.0_c_double, &
+                                   1.0_c_double, 0_c_int64_t, ierr=ierr)
+    call expect_failure('destroyed Phi model: add a function', 'pb_phi_model_add_function', &
+                        PB_ERR_INVALID_HANDLE, phi_dead)
+    path = tmp_path('dead_model.json')
+    call pb_phi_model_write(dead_phi, path, ierr)
+    call expect_failure('destroyed Phi model: write', 'pb_phi_model_write', &
+                        PB_ERR_INVALID_HANDLE, phi_dead)
+    if (.not. probing) call check(.not. file_exists(path), 'destroyed Phi model: wrote ' // path)
+    call pb_phi_model_destroy(dead_phi)
+    call expect_value('destroyed Phi model: destroyed again', .not. c_associated(dead_phi%ptr))
   end subroutine test_bad_destroyed_handles
 
 end program test_fortran_binding
