@@ -70,3 +70,20 @@ set_tests_properties(example_julia_permeability PROPERTIES
   FAIL_REGULAR_EXPRESSION "check FAIL;ERROR: "
   TIMEOUT 600
   LABELS "julia")
+
+# Julia example: closures at run time from a Phi model - the built-in paper-A evaluated for one
+# zone and for many cells, the range policy, and a model of one's own written as JSON, read back
+# and used with a network-calibrated law (runtime_closure.jl). It exits 1 after "check FAIL: ..."
+# when a check fails; an uncaught Julia exception ("ERROR: ...") fails it too, as the pass
+# expression ignores the exit status.
+add_test(NAME example_julia_runtime_closure
+  COMMAND bash "${PROJECT_SOURCE_DIR}/tests/bindings/julia/run_julia.sh"
+          "${CMAKE_CURRENT_SOURCE_DIR}/runtime_closure.jl" "${CMAKE_CURRENT_BINARY_DIR}/julia_runtime_model"
+  WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+set_tests_properties(example_julia_runtime_closure PROPERTIES
+  SKIP_RETURN_CODE 77
+  ENVIRONMENT "POREBED_LIBRARY=$<TARGET_FILE:porebed>"
+  PASS_REGULAR_EXPRESSION "S0_carman += 969\\.12"
+  FAIL_REGULAR_EXPRESSION "check FAIL;ERROR: "
+  TIMEOUT 600
+  LABELS "julia")

@@ -39,6 +39,11 @@ write_heatmap_svg(t, "tau.svg"); write_paths_vtk(t, "paths.vtk")
 k = permeability(bed; axis = :z, options = (tau_nx = 50, tau_ny = 50))   # the pore network
 k.summary.K, k.summary.K_over_ergun, k.tau_map[1, 1]          # K [m^2], K / K_Ergun, shortest-path tau
 write_vtk(k, "network.vtk")                                   # pores and throats for ParaView
+
+a = builtin_phi_model("paper-A")          # the paper's published Phi(sigma) (or load_phi_model("model.json"))
+phi_eval(a, 6.072e-3, 0.6e-3).values.S0_carman                # its Eq. 19 at sigma = 0.6 mm [1/m]
+closure(a, PB_LAW_ERGUN, 4e-3, 0.3e-3).d                      # OpenFOAM d [1/m^2] of a zone, any d_mean
+closure_cells(a, PB_LAW_ERGUN, [4e-3, 5e-3], [0.3e-3, 0.5e-3]).f   # ... or of many cells at once
 ```
 """
 module PoreBed
@@ -49,7 +54,7 @@ export nbins, info, moments, diameters, counts
 export direct_properties, direct_property_key, direct_property_unit, direct_property_count
 export set_log_callback, set_memory_limit, memory_limit
 export DIRECT_KEYS
-export Fit, fit_models, best_model, model_info, model_note, model_params, model_stderrs
+export Fit, fit_models, best_model, model_info, model_note, model_params, model_stderrs, model_covariance
 export fit_statistics, fit_residuals, fit_eval, fit_sensitivity, fit_statistic_count, fit_statistic_key
 export model_param_count, model_formula, model_eval, sensitivity
 export FIT_STAT_KEYS
@@ -73,6 +78,12 @@ export PoreOptions, pore_option_count, pore_option_keys, pore_option_defaults
 export pore_summary_count, pore_summary_key, pore_summary_unit
 export PermeabilityResult, PoreSummary, permeability, pores, throats
 export PORE_SUMMARY_KEYS
+export PhiModel, load_phi_model, builtin_phi_model, phi_builtin_count, phi_builtin_name, phi_builtins
+export phi_text, phi_setup, phi_quantity, phi_params, phi_eval, closure_cells
+export set_text!, set_setup!, add_fit!, add_function!, write_json
+export phi_quantity_count, phi_quantity_key, phi_quantity_unit, phi_quantity_length_power
+export phi_setup_count, phi_setup_key, phi_setup_unit
+export PHI_QUANTITY_KEYS, PHI_SETUP_KEYS
 
 # ---- the library ----------------------------------------------------------------------------
 
@@ -978,6 +989,25 @@ function model_stderrs(f::Fit, model::Integer = PB_MODEL_BEST)
     out = Vector{Float64}(undef, model_info(f, m).n_params)
     _check(@ccall libporebed.pb_fit_stderrs(f::Ptr{Cvoid}, m::Int32, Int32(length(out))::Int32, out::Ptr{Float64})::Int32)
     return out
+end
+
+"""
+    model_covariance(f::Fit, model = PB_MODEL_BEST) -> Matrix{Float64}
+
+Covariance of the parameters p1..pk of a fitted model, a k × k matrix (`C[i, j]` is the
+covariance of p_i and p_j, in the units of the parameters): the covariance of the internal
+parameters scaled by RSS/(n - k) and carried to the printed form of Table 2 by the Jacobian of
+the map between the two, so that its diagonal is the square of [`model_stderrs`](@ref). `NaN`
+everywhere where the Jacobian is rank deficient (see [`model_note`](@ref)).
+`PB_ERR_OUT_OF_RANGE` if the model was not fitted.
+"""
+function model_covariance(f::Fit, model::Integer = PB_MODEL_BEST)
+    m = _model_arg("model_covariance", model)
+    k = model_info(f, m).n_params
+    buffer = Vector{Float64}(undef, k * k)
+    _check(@ccall libporebed.pb_fit_covariance(f::Ptr{Cvoid}, m::Int32, Int32(length(buffer))::Int32, buffer::Ptr{Float64})::Int32)
+    # C's covariance[i k + j] (row-major, 0-based i, j) is C[i+1, j+1].
+    return permutedims(reshape(buffer, k, k))
 end
 
 """
@@ -3049,6 +3079,733 @@ function permeability(b::Bed; axis = :z,
         @ccall libporebed.pb_permeability(b::Ptr{Cvoid}, axis32::Int32, opts::Ptr{Cvoid}, callback::Ptr{Cvoid}, user::Ptr{Cvoid}, Int32(0)::Int32, C_NULL::Ptr{Float64}, out::Ref{Ptr{Cvoid}})::Int32
     end
     return _late_exception(state, PermeabilityResult(ptr))
+end
+
+# ---- Phi(sigma) at run time: a study's fitted functions in a solver (docs/runtime.md) --------
+
+@doc """
+    PHI_QUANTITY_KEYS
+
+Keys of the quantities a [`PhiModel`](@ref) can hold, in the order of [`phi_eval`](@ref), as
+`Symbol`s (1-based, like [`phi_quantity_key`](@ref), [`phi_quantity_unit`](@ref) and
+[`phi_quantity_length_power`](@ref)): quantity `i` is `PHI_QUANTITY_KEYS[i]`. Every function
+that takes a quantity accepts its key (`:S0_carman`, or the `String` `"S0_carman"`) or this
+index `i`.
+
+| key | unit | meaning |
+|:--- |:---- |:------- |
+| `porosity` | 1 | porosity 1 - Vs/V of the container (REM; paper Fig. 7, Eq. 11) |
+| `porosity_bbox` | 1 | porosity 1 - Vs/V_bbox, V_bbox the bounding box of the sphere surfaces (PathFinder's; Fig. 9, Eq. 13) |
+| `Vs` | m^3 | solid volume of the bed's spheres (Eq. 14) |
+| `Vp` | m^3 | pore volume V_bbox - Vs (Eq. 15) |
+| `V` | m^3 | bed volume V_bbox (Eq. 16) |
+| `lc` | m | characteristic length (V/2)^(1/3) (Eq. 12) |
+| `Sp` | m^2 | inner surface, the spheres' surfaces (Eq. 17) |
+| `S0_kozeny` | 1/m | Kozeny specific surface Sp/V (Eq. 18) |
+| `S0_carman` | 1/m | Carman specific surface Sp/Vs (Eq. 19); the closures' d32 is 6/S0_carman |
+| `d32` | m | Sauter diameter 6 Vs/Sp of the bed's spheres |
+| `tau` | 1 | geometric tortuosity: the PTM whole-bed mean (the paper's measure, Eq. 20) |
+| `tau_core` | 1 | PTM tortuosity of the core, away from the bottom and top wall layers |
+| `tau_shortest` | 1 | shortest-path geometric tortuosity through the pore network |
+| `K` | m^2 | pore-network permeability of the bed (wall-to-wall pressure drop) |
+| `K_interior` | m^2 | pore-network permeability from the interior pressure gradient |
+| `K_core` | m^2 | pore-network permeability of the core, away from the lateral walls |
+| `direct_Vs` | m^3 | solid volume of the distribution (direct; Table 3) |
+| `direct_Vp` | m^3 | pore volume at the target porosity (direct; Table 3) |
+| `direct_V` | m^3 | bed volume at the target porosity (direct; Table 3) |
+| `direct_lc` | m | characteristic length (direct; Table 3) |
+| `direct_Sp` | m^2 | inner surface (direct; Table 3) |
+| `direct_S0_kozeny` | 1/m | Kozeny specific surface (direct; Table 3) |
+| `direct_S0_carman` | 1/m | Carman specific surface (direct; Table 3) |
+| `K_over_ergun` | 1 | closure check: K / Ergun's permeability at the bed's porosity and d32 |
+| `K_over_kozeny_carman` | 1 | closure check: K / Kozeny-Carman's (180 form) |
+| `K_over_kozeny_carman_paper` | 1 | closure check: K / the paper's literal Kozeny-Carman (tau_f = tau^2) |
+| `ergun_constant` | 1 | closure check: the constant in place of Ergun's 150 that matches K |
+| `kozeny_constant` | 1 | closure check: the constant in place of the 180 that matches K |
+| `kozeny_paper_constant` | 1 | closure check: the constant in place of the paper's 5 that matches K |
+""" PHI_QUANTITY_KEYS
+
+@doc """
+    PHI_SETUP_KEYS
+
+Keys of the setup of a [`PhiModel`](@ref) (the beds it describes), in the order of
+[`phi_setup`](@ref), as `Symbol`s (1-based, like [`phi_setup_key`](@ref) and
+[`phi_setup_unit`](@ref)); [`set_setup!`](@ref) takes a key or its index.
+
+| key | unit | meaning |
+|:--- |:---- |:------- |
+| `d_mean` | m | mean diameter d_e of the beds: the reference length of the stored functions |
+| `porosity` | 1 | target porosity phi_e of the Radius Expansion Method |
+| `n_particles` | 1 | requested number of spheres N per bed |
+| `n_fractions` | 1 | bins n_f of the discretised distribution |
+| `expansion_factor` | 1 | REM expansion factor k |
+| `seeds` | 1 | REM seeds per sigma |
+| `beds` | 1 | packed beds the functions were fitted to |
+""" PHI_SETUP_KEYS
+
+"""
+    PhiModel
+
+A Phi model: for each quantity of [`PHI_QUANTITY_KEYS`](@ref) it holds, one function of the
+dimensionless width x = σ/d_mean of the size distribution (a Table 2 model; for a study, the one
+AIC selected), with its parameter covariance, the x range it was fitted on, and the setup of the
+beds it describes. A quantity of dimension length^p (unit [`phi_quantity_unit`](@ref), p from
+[`phi_quantity_length_power`](@ref)) is stored as Q/d_mean^p, so that
+Q(d_mean, σ) = d_mean^p y(σ/d_mean): beds packed by the Radius Expansion Method are
+geometrically similar (scaled by s they keep porosity and tortuosity, S0 scales by 1/s, K by
+s²), so a model made at one d_mean serves any other.
+
+Get one with [`load_phi_model`](@ref) (a model file, e.g. the `model.json` that `porebed study`
+writes), [`builtin_phi_model`](@ref) (the paper's published functions, `"paper-A"` and
+`"paper-B"`) or `PhiModel(d_mean)` (an empty model to build). Read it with [`info`](@ref),
+[`phi_text`](@ref), [`phi_setup`](@ref), [`phi_quantity`](@ref) and [`phi_params`](@ref);
+evaluate it with [`phi_eval`](@ref) (every quantity), [`closure`](@ref) (a CFD zone) and
+[`closure_cells`](@ref) (many cells at once); build one with [`set_text!`](@ref),
+[`set_setup!`](@ref), [`add_fit!`](@ref) and [`add_function!`](@ref), and write it with
+[`write_json`](@ref).
+
+Range policy: a value needs every function it is computed from; when σ/d_mean lies outside the
+range of one of them the call throws a [`PoreBedError`](@ref) `PB_ERR_OUT_OF_RANGE` naming that
+range (in x and in σ at the given d_mean), unless it is given `extrapolate = true`: then the
+value is computed and flagged `PB_PHI_VALUE_EXTRAPOLATED`.
+
+It owns a C `pb_phi_model` handle, freed by the garbage collector or at once by `close(model)`;
+using a closed model throws a [`PoreBedError`](@ref) (`PB_ERR_NULL_POINTER`, "model is NULL").
+The reading and evaluating functions may run on one model from any number of threads at once;
+the builder functions change the model and must not run while another task uses it, and neither
+may `close`.
+
+`PhiModel(ptr::Ptr{Cvoid})` takes ownership of a `pb_phi_model*` made by the C library; it is
+called by the constructors above and rarely needed directly.
+"""
+mutable struct PhiModel
+    ptr::Ptr{Cvoid}
+    function PhiModel(ptr::Ptr{Cvoid})
+        ptr == C_NULL && throw(ArgumentError("PhiModel: the pb_phi_model handle is NULL"))
+        m = new(ptr)
+        finalizer(_destroy!, m)
+        return m
+    end
+end
+
+function _destroy!(m::PhiModel)
+    ptr = m.ptr
+    m.ptr = C_NULL
+    ptr == C_NULL || @ccall libporebed.pb_phi_model_destroy(ptr::Ptr{Cvoid})::Cvoid
+    return nothing
+end
+
+# As for Distribution: the model stays rooted during the call; a closed one passes NULL.
+Base.unsafe_convert(::Type{Ptr{Cvoid}}, m::PhiModel) = m.ptr
+
+"""
+    close(model::PhiModel) -> nothing
+
+Free the C handle of `model` now. Idempotent; any later use of `model` throws a
+[`PoreBedError`](@ref).
+"""
+Base.close(m::PhiModel) = _destroy!(m)
+
+"""
+    isopen(model::PhiModel) -> Bool
+
+Whether `model` still holds its C handle (it has not been closed).
+"""
+Base.isopen(m::PhiModel) = m.ptr != C_NULL
+
+function Base.show(io::IO, m::PhiModel)
+    if isopen(m)
+        n = info(m).n_quantities
+        name = phi_text(m, PB_PHI_FIELD_NAME)
+        print(io, "PoreBed.PhiModel(", isempty(name) ? "unnamed" : repr(name), ", ", n,
+              n == 1 ? " quantity" : " quantities", ", from ", phi_text(m, PB_PHI_FIELD_ORIGIN), ")")
+    else
+        print(io, "PoreBed.PhiModel(closed)")
+    end
+end
+
+# The 0-based C index of a quantity given by its key (a Symbol or String of PHI_QUANTITY_KEYS)
+# or its 1-based index, or a PoreBedError naming `func`.
+function _phi_quantity(func::AbstractString, quantity)
+    if quantity isa Union{Symbol,AbstractString}
+        name = String(quantity)
+        i = findfirst(k -> String(k) == name, PHI_QUANTITY_KEYS)
+        i === nothing || return Int32(i - 1)
+    elseif quantity isa Integer && !(quantity isa Bool)
+        n = phi_quantity_count()
+        1 <= quantity <= n || throw(PoreBedError(PB_ERR_OUT_OF_RANGE,
+            "PoreBed.$func: quantity = $quantity is out of range; it must be in 1..$n (an index of PHI_QUANTITY_KEYS)"))
+        return Int32(quantity - 1)
+    end
+    throw(PoreBedError(PB_ERR_INVALID_ARGUMENT,
+        "PoreBed.$func: quantity = $(repr(quantity)) is invalid; it must be a key of PHI_QUANTITY_KEYS " *
+        "(e.g. :porosity, :S0_carman, :tau, :K) or its index 1..$(phi_quantity_count())"))
+end
+
+# The 0-based C index of a setup value given by its key (PHI_SETUP_KEYS) or its 1-based index.
+function _phi_setup_index(func::AbstractString, key)
+    if key isa Union{Symbol,AbstractString}
+        name = String(key)
+        i = findfirst(k -> String(k) == name, PHI_SETUP_KEYS)
+        i === nothing || return Int32(i - 1)
+    elseif key isa Integer && !(key isa Bool)
+        n = phi_setup_count()
+        1 <= key <= n || throw(PoreBedError(PB_ERR_OUT_OF_RANGE,
+            "PoreBed.$func: key = $key is out of range; it must be in 1..$n (an index of PHI_SETUP_KEYS)"))
+        return Int32(key - 1)
+    end
+    throw(PoreBedError(PB_ERR_INVALID_ARGUMENT,
+        "PoreBed.$func: key = $(repr(key)) is invalid; it must be one of " *
+        join((":" * String(k) for k in PHI_SETUP_KEYS), ", ") * " (PHI_SETUP_KEYS) or its index"))
+end
+
+# The text fields of a model by name, for phi_text and set_text!.
+const _PHI_FIELDS = (name = PB_PHI_FIELD_NAME, description = PB_PHI_FIELD_DESCRIPTION,
+                     producer = PB_PHI_FIELD_PRODUCER, source = PB_PHI_FIELD_SOURCE,
+                     source_sha256 = PB_PHI_FIELD_SOURCE_SHA256, set = PB_PHI_FIELD_SET,
+                     container = PB_PHI_FIELD_CONTAINER, ptm_variant = PB_PHI_FIELD_PTM_VARIANT,
+                     pore_walls = PB_PHI_FIELD_PORE_WALLS, origin = PB_PHI_FIELD_ORIGIN)
+
+# The pb_phi_model_field value of a field given by name (:name, "source_sha256", ...) or as a
+# PB_PHI_FIELD_* value (whose range the C library checks).
+function _phi_field(func::AbstractString, field)
+    if field isa Union{Symbol,AbstractString}
+        name = String(field)
+        for (key, value) in pairs(_PHI_FIELDS)
+            String(key) == name && return value
+        end
+    elseif field isa Integer && !(field isa Bool)
+        return _cint(Int32, func, "field", field)
+    end
+    throw(PoreBedError(PB_ERR_INVALID_ARGUMENT,
+        "PoreBed.$func: field = $(repr(field)) is invalid; it must be a PB_PHI_FIELD_* value or one of " *
+        join((":" * String(k) for k in keys(_PHI_FIELDS)), ", ")))
+end
+
+# The flags of the evaluation calls from their `extrapolate` keyword, which must be a Bool.
+function _phi_flags(func::AbstractString, extrapolate)
+    extrapolate isa Bool || throw(PoreBedError(PB_ERR_INVALID_ARGUMENT,
+        "PoreBed.$func: extrapolate = $(repr(extrapolate)) is invalid; it must be true or false"))
+    return extrapolate ? PB_PHI_EXTRAPOLATE : Int32(0)
+end
+
+# A vector of Float64 values that C may read: `x` itself when it is one already, else a copy.
+_float64_vector(x::AbstractVector) = x isa Vector{Float64} ? x : collect(Float64, x)
+
+"""
+    PhiModel(d_mean) -> PhiModel
+
+A new, empty model to build: add functions with [`add_fit!`](@ref) or [`add_function!`](@ref),
+the setup and the text fields with [`set_setup!`](@ref) and [`set_text!`](@ref), and write it
+with [`write_json`](@ref). `d_mean` [m] (finite, > 0) is the reference mean diameter of the beds
+the functions describe: it makes them dimensionless, and is the setup's `d_mean`. Its `producer`
+is this porebed, its `origin` `"created"`.
+"""
+function PhiModel(d_mean::Real)
+    dm = Float64(d_mean)
+    out = Ref{Ptr{Cvoid}}(C_NULL)
+    _check(@ccall libporebed.pb_phi_model_create(dm::Float64, out::Ref{Ptr{Cvoid}})::Int32)
+    return PhiModel(out[])
+end
+
+"""
+    load_phi_model(path::AbstractString) -> PhiModel
+
+Read a model file (JSON, `"format": "porebed-phi-model"`), e.g. the `model.json` that
+`porebed study` writes or one of [`write_json`](@ref). Every key is checked: a truncated or
+malformed file throws a [`PoreBedError`](@ref) `PB_ERR_PARSE` naming the file and the key (a
+missing key, an unknown model name, NaN or non-numeric parameters, a covariance that is not
+symmetric positive definite, an empty range); a `format_version` newer than this library reads
+`PB_ERR_UNSUPPORTED`; a file that cannot be read `PB_ERR_IO`; one above 64 MiB
+`PB_ERR_RESOURCE_LIMIT`. Quantities this library does not know (written by a newer porebed) are
+skipped with a `PB_LOG_WARNING` message to the log callback ([`set_log_callback`](@ref)). The
+model's `origin` text is `path`.
+"""
+function load_phi_model(path::AbstractString)
+    p = _cstring_arg("load_phi_model", "path", path)
+    out = Ref{Ptr{Cvoid}}(C_NULL)
+    _check(@ccall libporebed.pb_phi_model_load(p::Cstring, out::Ref{Ptr{Cvoid}})::Int32)
+    return PhiModel(out[])
+end
+
+"""
+    builtin_phi_model(name) -> PhiModel
+
+A built-in model of the paper's published functions (Sobieski & Lipiński 2019), usable without
+a study; `name` is a `String` (or `Symbol`) of [`phi_builtins`](@ref):
+
+- `"paper-A"` — set A (REM k = 1e-4): Eqs. 11-20 (`porosity`, `lc`, `porosity_bbox`, `Vs`, `Vp`,
+  `V`, `Sp`, `S0_kozeny`, `S0_carman`, `tau`) and the direct functions of Table 3 (`direct_*`)
+- `"paper-B"` — set B (k = 1e-3): `tau` of Eq. 20, which the paper says holds for set B as well,
+  and Table 3's direct functions; the paper found no function for set B's porosity, so the
+  closures refuse it (`PB_ERR_UNSUPPORTED`)
+
+Both at the paper's d_mean = 6.072 mm over its σ = 0.0001 .. 1.15 mm, without covariance (the
+paper publishes none: uncertainties are NaN and flagged `PB_PHI_VALUE_NO_UNCERTAINTY`). Another
+name throws a [`PoreBedError`](@ref) (`PB_ERR_OUT_OF_RANGE`) listing the known ones.
+"""
+function builtin_phi_model(name::Union{AbstractString,Symbol})
+    n = _cstring_arg("builtin_phi_model", "name", name)
+    out = Ref{Ptr{Cvoid}}(C_NULL)
+    _check(@ccall libporebed.pb_phi_model_builtin(n::Cstring, out::Ref{Ptr{Cvoid}})::Int32)
+    return PhiModel(out[])
+end
+
+"""
+    phi_builtin_count() -> Int
+
+Number of built-in models of the running library (the length of [`phi_builtins`](@ref)).
+"""
+phi_builtin_count() = Int(@ccall libporebed.pb_phi_model_builtin_count()::Int32)
+
+"""
+    phi_builtin_name(i::Integer) -> String
+
+Name of built-in model `i` (1-based, 1..[`phi_builtin_count()`](@ref)), e.g.
+`phi_builtin_name(1) == "paper-A"`. An `i` out of range throws a [`PoreBedError`](@ref)
+(`PB_ERR_OUT_OF_RANGE`).
+"""
+function phi_builtin_name(i::Integer)
+    index = _list_index("phi_builtin_name", i, phi_builtin_count())
+    name = @ccall libporebed.pb_phi_model_builtin_name(index::Int32)::Cstring
+    name == C_NULL && throw(PoreBedError(PB_ERR_INTERNAL, "PoreBed.phi_builtin_name: no name for built-in model $index (0-based)"))
+    return unsafe_string(name)    # a static string of the library
+end
+
+"""
+    phi_builtins() -> Vector{String}
+
+The names of the built-in models of the running library, in its order:
+`["paper-A", "paper-B"]` (see [`builtin_phi_model`](@ref)).
+"""
+phi_builtins() = _library_names("phi_builtins", "name for built-in model", phi_builtin_count(),
+                                index -> @ccall libporebed.pb_phi_model_builtin_name(index::Int32)::Cstring)
+
+"""
+    info(model::PhiModel) -> (; format_version::Int, n_quantities::Int, x_min, x_max)
+
+Size and range of `model`: the file format version it was read from (or the one it would be
+written in), the number of quantities it holds, and the range of x = σ/d_mean [1] common to all
+its functions (the intersection of their fitted ranges; `NaN` for a model without functions).
+"""
+function info(m::PhiModel)
+    version, n = Ref{Int32}(0), Ref{Int32}(0)
+    x_min, x_max = Ref{Float64}(NaN), Ref{Float64}(NaN)
+    _check(@ccall libporebed.pb_phi_model_info(m::Ptr{Cvoid}, version::Ref{Int32}, n::Ref{Int32}, x_min::Ref{Float64}, x_max::Ref{Float64})::Int32)
+    return (format_version = Int(version[]), n_quantities = Int(n[]), x_min = x_min[], x_max = x_max[])
+end
+
+"""
+    phi_text(model::PhiModel, field) -> String
+
+A text field of `model`, `""` when the model does not say. `field` is a `PB_PHI_FIELD_*` value or
+its name as a `Symbol` (or `String`):
+
+| name | value | meaning |
+|:---- |:----- |:------- |
+| `:name` | `PB_PHI_FIELD_NAME` | name of the model: the study's name, or the built-in's (`"paper-A"`) |
+| `:description` | `PB_PHI_FIELD_DESCRIPTION` | one line on what the model describes |
+| `:producer` | `PB_PHI_FIELD_PRODUCER` | what wrote it, e.g. `"porebed 0.4.0"` |
+| `:source` | `PB_PHI_FIELD_SOURCE` | what it was made from: the study description's file name, or the publication |
+| `:source_sha256` | `PB_PHI_FIELD_SOURCE_SHA256` | SHA-256 of the source file (a study's `study.json`), 64 hex digits; `""` if none |
+| `:set` | `PB_PHI_FIELD_SET` | the study set of the beds: `A` (REM k = 1e-4), `B` (k = 1e-3) or `k<value>` |
+| `:container` | `PB_PHI_FIELD_CONTAINER` | container the beds were packed in: `walls` (a walled box) |
+| `:ptm_variant` | `PB_PHI_FIELD_PTM_VARIANT` | rule set of the PTM tortuosity `tau`, e.g. `S0` |
+| `:pore_walls` | `PB_PHI_FIELD_PORE_WALLS` | wall condition of the pore-network permeability K: `slip` or `no-slip`; `""` if none |
+| `:origin` | `PB_PHI_FIELD_ORIGIN` | where this model came from: the path it was loaded from, `builtin:<name>`, or `created` (read-only) |
+"""
+function phi_text(m::PhiModel, field)
+    f = _phi_field("phi_text", field)
+    # pb_phi_model_text returns NULL for a bad argument without a status: pb_phi_model_info checks
+    # the same handle first and reports its status and message.
+    _check(@ccall libporebed.pb_phi_model_info(m::Ptr{Cvoid}, C_NULL::Ptr{Int32}, C_NULL::Ptr{Int32}, C_NULL::Ptr{Float64}, C_NULL::Ptr{Float64})::Int32)
+    # The text belongs to the model: keep it alive until the text is copied.
+    return GC.@preserve m begin
+        text = @ccall libporebed.pb_phi_model_text(m::Ptr{Cvoid}, f::Int32)::Cstring
+        # The handle is live, so a NULL means the field is out of range; pb_last_error() says so.
+        text == C_NULL && _throw_status(PB_ERR_OUT_OF_RANGE)
+        unsafe_string(text)
+    end
+end
+
+"""
+    phi_setup(model::PhiModel) -> NamedTuple
+
+The setup of the beds `model` describes, keyed by [`PHI_SETUP_KEYS`](@ref): `d_mean` [m] (the
+reference length of its functions), `porosity` (the REM target), `n_particles`, `n_fractions`,
+`expansion_factor`, `seeds`, `beds`; all `Float64`, `NaN` where unknown.
+"""
+function phi_setup(m::PhiModel)
+    # Room for every value the running library writes (maybe more than this binding knows).
+    capacity = max(PB_PHI_SETUP_COUNT, phi_setup_count())
+    buffer = Vector{Float64}(undef, capacity)
+    _check(@ccall libporebed.pb_phi_model_get_setup(m::Ptr{Cvoid}, Int32(capacity)::Int32, buffer::Ptr{Float64})::Int32)
+    return NamedTuple{PHI_SETUP_KEYS}(ntuple(i -> buffer[i], Val(PB_PHI_SETUP_COUNT)))
+end
+
+function _phi_quantity_info(m::PhiModel, q::Int32)
+    present, model, k = Ref{Int32}(0), Ref{Int32}(0), Ref{Int32}(0)
+    x_min, x_max, points = Ref{Float64}(NaN), Ref{Float64}(NaN), Ref{Int64}(0)
+    _check(@ccall libporebed.pb_phi_model_quantity(m::Ptr{Cvoid}, q::Int32, present::Ref{Int32}, model::Ref{Int32}, k::Ref{Int32}, x_min::Ref{Float64}, x_max::Ref{Float64}, points::Ref{Int64})::Int32)
+    return (present = present[] != 0, model = Int(model[]), n_params = Int(k[]), x_min = x_min[],
+            x_max = x_max[], n_points = Int(points[]))
+end
+
+"""
+    phi_quantity(model::PhiModel, quantity) -> (; present::Bool, model::Int, n_params::Int, x_min, x_max, n_points::Int)
+
+The function `model` holds for `quantity` (a key of [`PHI_QUANTITY_KEYS`](@ref), e.g.
+`:S0_carman`, or its index): whether it holds one, its Table 2 model (`PB_MODEL_M1` ..
+`PB_MODEL_M6`), its number of parameters k, the range of x = σ/d_mean [1] it was fitted on, and
+the number of beds (points) it was fitted to (0 when not known, as for published functions). For
+a quantity the model does not hold, `present` is `false`, `model`, `n_params` and `n_points` are
+0 and the range is `NaN`.
+"""
+phi_quantity(m::PhiModel, quantity) = _phi_quantity_info(m, _phi_quantity("phi_quantity", quantity))
+
+"""
+    phi_params(model::PhiModel, quantity) -> (; model::Int, params::Vector{Float64}, covariance::Matrix{Float64})
+
+The function `model` holds for `quantity` (a key of [`PHI_QUANTITY_KEYS`](@ref) or its index) in
+the printed form of Table 2, in the model's own variables: y = f(x; params) with x = σ/d_mean and
+y = Q/d_mean^p in SI units (p = [`phi_quantity_length_power`](@ref)), so that
+`model_eval(r.model, r.params, [σ / d_mean])[1] * d_mean^p` is the quantity at (d_mean, σ); and
+the k × k covariance of the parameters (`NaN` when the model has none, as for published
+functions). A quantity the model does not hold throws a [`PoreBedError`](@ref)
+(`PB_ERR_OUT_OF_RANGE`).
+"""
+function phi_params(m::PhiModel, quantity)
+    q = _phi_quantity("phi_params", quantity)
+    f = _phi_quantity_info(m, q)
+    if !f.present
+        # The C library names the missing function (PB_ERR_OUT_OF_RANGE).
+        _check(@ccall libporebed.pb_phi_model_params(m::Ptr{Cvoid}, q::Int32, Int32(0)::Int32, C_NULL::Ptr{Float64}, Int32(0)::Int32, C_NULL::Ptr{Float64})::Int32)
+        throw(PoreBedError(PB_ERR_INTERNAL,
+            "PoreBed.phi_params: the model holds no function for quantity $(q + 1), yet the library gave its parameters"))
+    end
+    k = f.n_params
+    params = Vector{Float64}(undef, k)
+    covariance = Vector{Float64}(undef, k * k)
+    _check(@ccall libporebed.pb_phi_model_params(m::Ptr{Cvoid}, q::Int32, Int32(k)::Int32, params::Ptr{Float64}, Int32(k * k)::Int32, covariance::Ptr{Float64})::Int32)
+    # C's covariance[i k + j] (row-major, 0-based i, j) is C[i+1, j+1].
+    return (model = f.model, params = params, covariance = permutedims(reshape(covariance, k, k)))
+end
+
+"""
+    phi_eval(model::PhiModel, d_mean, sigma; extrapolate = false) -> (; values, sd, flags)
+
+Every quantity of `model` at one distribution of mean diameter `d_mean` [m] (finite, > 0) and
+standard deviation `sigma` [m] (finite, >= 0). Each field is a `NamedTuple` keyed by
+[`PHI_QUANTITY_KEYS`](@ref):
+
+- `values` — Q(d_mean, σ) in SI units (see [`PHI_QUANTITY_KEYS`](@ref) for each unit), `NaN`
+  for the quantities the model does not hold
+- `sd` — each value's 1-sd uncertainty from its fit by the delta method, sqrt(gᵀ C g) with g the
+  gradient of the function in its parameters and C their covariance (`NaN` without covariance).
+  Each function's own uncertainty: the fits of different quantities share beds, so they are not
+  independent.
+- `flags` — the `Int32` bits of each value: `PB_PHI_VALUE_ABSENT` (no function: NaN),
+  `PB_PHI_VALUE_EXTRAPOLATED` (σ/d_mean outside the fitted range), `PB_PHI_VALUE_NO_UNCERTAINTY`
+  (no covariance: `sd` is NaN)
+
+E.g. `phi_eval(builtin_phi_model("paper-A"), 6.072e-3, 0.6e-3).values.S0_carman` is the paper's
+Eq. 19 at σ = 0.6 mm. Outside a function's fitted range it throws a [`PoreBedError`](@ref)
+(`PB_ERR_OUT_OF_RANGE`) naming the range, unless `extrapolate = true`. Thread-safe.
+"""
+function phi_eval(m::PhiModel, d_mean::Real, sigma::Real; extrapolate = false)
+    flags = _phi_flags("phi_eval", extrapolate)
+    dm, sd = Float64(d_mean), Float64(sigma)
+    # Room for every value the running library writes (maybe more than this binding knows).
+    capacity = max(PB_PHI_COUNT, phi_quantity_count())
+    value = Vector{Float64}(undef, capacity)
+    uncertainty = Vector{Float64}(undef, capacity)
+    value_flags = Vector{Int32}(undef, capacity)
+    _check(@ccall libporebed.pb_phi_model_eval(m::Ptr{Cvoid}, dm::Float64, sd::Float64, flags::Int32, Int32(capacity)::Int32, value::Ptr{Float64}, uncertainty::Ptr{Float64}, value_flags::Ptr{Int32})::Int32)
+    n = Val(PB_PHI_COUNT)
+    return (values = NamedTuple{PHI_QUANTITY_KEYS}(ntuple(i -> value[i], n)),
+            sd = NamedTuple{PHI_QUANTITY_KEYS}(ntuple(i -> uncertainty[i], n)),
+            flags = NamedTuple{PHI_QUANTITY_KEYS}(ntuple(i -> value_flags[i], n)))
+end
+
+"""
+    closure(model::PhiModel, law, d_mean, sigma; extrapolate = false, mu = 1e-3, rho = 998.2,
+            velocity = 0.01) -> NamedTuple
+
+[`closure_runtime`](@ref) straight from a Phi model: everything a CFD code needs for a
+packed-bed zone of the distribution (`d_mean` [m] > 0, `sigma` [m] >= 0), with porosity = the
+model's `porosity`(σ) (the container porosity), S0 = its `S0_carman`(σ) and d32 = 6/S0, and for
+`PB_LAW_KOZENY_CARMAN_PAPER` τ = its `tau`(σ) (the PTM whole-bed mean, the paper's measure). The
+network-calibrated laws take A = 1/K(σ) from the model's pore-network permeability `K` and B
+from the named inertial law at that porosity and d32:
+
+| `law` | A [1/m^2] | B [1/m] |
+|:----- |:--------- |:------- |
+| `PB_LAW_NETWORK_ERGUN` | 1/K(σ) | Ergun's 1.75 (1-φ)/(φ³ d32) |
+| `PB_LAW_NETWORK_MACDONALD_SMOOTH` | 1/K(σ) | Macdonald's smooth 1.8 (1-φ)/(φ³ d32) |
+| `PB_LAW_NETWORK_MACDONALD_ROUGH` | 1/K(σ) | Macdonald's rough 4.0 (1-φ)/(φ³ d32) |
+
+and the other laws as [`closure_coefficients`](@ref). `mu` [Pa s] > 0, `rho` [kg/m^3] > 0 and
+`velocity` [m/s] (finite) give the pressure gradient and the particle Reynolds number (defaults:
+water at 20 °C). The keys are [`CLOSURE_KEYS`](@ref), in order, and then `extrapolated`, a
+`Bool`: whether a function used was evaluated outside its fitted range (only possible with
+`extrapolate = true`):
+
+$_CLOSURE_TABLE
+A model that lacks a function the law needs (`K` for a network law from `"paper-A"`, the
+porosity of `"paper-B"`) throws a [`PoreBedError`](@ref) `PB_ERR_UNSUPPORTED`; σ/d_mean outside
+a needed range (without `extrapolate`), or model values outside the law's domain there (porosity
+outside (0, 1), S0 or K not > 0, τ < 1), `PB_ERR_OUT_OF_RANGE`. Thread-safe.
+"""
+function closure(m::PhiModel, law::Integer, d_mean::Real, sigma::Real; extrapolate = false,
+                 mu::Real = 1e-3, rho::Real = 998.2, velocity::Real = 0.01)
+    lw = _law_arg("closure", law)
+    flags = _phi_flags("closure", extrapolate)
+    dm, sd = Float64(d_mean), Float64(sigma)
+    mv, r, v = Float64(mu), Float64(rho), Float64(velocity)
+    buffer = _closure_buffer()
+    value_flags = Ref{Int32}(0)
+    _check(@ccall libporebed.pb_phi_model_closure(m::Ptr{Cvoid}, lw::Int32, dm::Float64, sd::Float64, flags::Int32, mv::Float64, r::Float64, v::Float64, Int32(length(buffer))::Int32, buffer::Ptr{Float64}, value_flags::Ref{Int32})::Int32)
+    return merge(_closure_tuple(buffer), (extrapolated = (value_flags[] & PB_PHI_VALUE_EXTRAPOLATED) != 0,))
+end
+
+"""
+    closure_cells(model::PhiModel, law, d_mean::AbstractVector, sigma::AbstractVector;
+                  extrapolate = false, keep_invalid = false) -> (; d, f, porosity, flags)
+
+The closure of many cells at once, each with its own distribution: for cell i, OpenFOAM's
+DarcyForchheimer `d[i]` = A [1/m^2], `f[i]` = 2B [1/m] and `porosity[i]` [1] of the
+distribution (`d_mean[i]`, `sigma[i]`) [m], exactly (bit for bit) as [`closure`](@ref) gives
+them, and `flags[i]`, the `Int32` bits `PB_PHI_VALUE_EXTRAPOLATED` and `PB_PHI_VALUE_INVALID`.
+`d_mean` and `sigma` have the same length n, 0..10^9 (d_mean finite > 0, sigma finite >= 0); the
+results are new `Vector`s of length n. Thread-safe on one shared model (call it from every
+thread of a solver on its own cells); the same inputs give the same bits whatever the threads.
+
+A bad `d_mean[i]` or `sigma[i]`, or a cell outside a needed fitted range without
+`extrapolate = true`, throws a [`PoreBedError`](@ref) (`PB_ERR_INVALID_ARGUMENT` /
+`PB_ERR_OUT_OF_RANGE`) naming the first bad cell, **counted from 0** as in every C message
+(`cell 1` is `d_mean[2]`). A cell where the law is undefined at the model's (e.g. extrapolated)
+values — porosity outside (0, 1), S0 or K not > 0 — gets `NaN` and `PB_PHI_VALUE_INVALID`, and
+the call throws `PB_ERR_OUT_OF_RANGE` naming the first such cell; with `keep_invalid = true` it
+returns the cells instead (the others are computed), and the failure only reaches the log
+callback. A model without a function the law needs throws `PB_ERR_UNSUPPORTED`.
+"""
+function closure_cells(m::PhiModel, law::Integer, d_mean::AbstractVector, sigma::AbstractVector;
+                       extrapolate = false, keep_invalid = false)
+    lw = _law_arg("closure_cells", law)
+    flags = _phi_flags("closure_cells", extrapolate)
+    keep_invalid isa Bool || throw(PoreBedError(PB_ERR_INVALID_ARGUMENT,
+        "PoreBed.closure_cells: keep_invalid = $(repr(keep_invalid)) is invalid; it must be true or false"))
+    _same_length("closure_cells", "d_mean", d_mean, "sigma", sigma)
+    dm = _float64_vector(d_mean)
+    sd = _float64_vector(sigma)
+    n = length(dm)
+    d = Vector{Float64}(undef, n)
+    f = Vector{Float64}(undef, n)
+    porosity = Vector{Float64}(undef, n)
+    # -1 marks cells the library did not write (it writes none when it refuses an input).
+    cell_flags = fill(Int32(-1), n)
+    status = @ccall libporebed.pb_phi_model_closure_cells(m::Ptr{Cvoid}, lw::Int32, Int64(n)::Int64, dm::Ptr{Float64}, sd::Ptr{Float64}, flags::Int32, d::Ptr{Float64}, f::Ptr{Float64}, porosity::Ptr{Float64}, cell_flags::Ptr{Int32})::Int32
+    if status != PB_OK
+        # At once, before anything can yield: the message of this thread's failed call.
+        message = last_error()
+        # Cells where the law is undefined: every cell written, the invalid ones NaN and flagged.
+        written = status == PB_ERR_OUT_OF_RANGE && n > 0 && all(>=(0), cell_flags) &&
+                  any(fl -> (fl & PB_PHI_VALUE_INVALID) != 0, cell_flags)
+        if !(keep_invalid && written)
+            isempty(message) && (message = status_string(status))
+            throw(PoreBedError(status, status_name(status), message, nothing))
+        end
+    end
+    return (d = d, f = f, porosity = porosity, flags = cell_flags)
+end
+
+"""
+    set_text!(model::PhiModel, field, value::AbstractString) -> model
+
+Set a text field of `model` (a builder call): `field` as for [`phi_text`](@ref), except
+`:origin` (`PB_PHI_FIELD_ORIGIN`), which is read-only. `value` is UTF-8, at most 4096 bytes, without
+control characters; `""` clears the field. `:source_sha256` takes `""` or 64 hexadecimal
+digits. A bad value throws a [`PoreBedError`](@ref) and leaves the field as it was.
+"""
+function set_text!(m::PhiModel, field, value::AbstractString)
+    f = _phi_field("set_text!", field)
+    v = _cstring_arg("set_text!", "value", value)
+    _check(@ccall libporebed.pb_phi_model_set_text(m::Ptr{Cvoid}, f::Int32, v::Cstring)::Int32)
+    return m
+end
+
+"""
+    set_setup!(model::PhiModel, key, value) -> model
+
+Set one setup value of `model` (a builder call): `key` is a key of [`PHI_SETUP_KEYS`](@ref)
+(e.g. `:n_particles`) or its index, other than `:d_mean`, which [`PhiModel`](@ref)`(d_mean)`
+fixed. `value` is a real number: `NaN` clears it; otherwise `porosity` and `expansion_factor`
+lie in (0, 1), the counts (`n_particles`, `n_fractions`, `seeds`, `beds`) are whole numbers
+>= 1.
+"""
+function set_setup!(m::PhiModel, key, value)
+    index = _phi_setup_index("set_setup!", key)
+    value isa Real || throw(PoreBedError(PB_ERR_INVALID_ARGUMENT,
+        "PoreBed.set_setup!: value = $(repr(value)) is invalid; it must be a real number (NaN clears it)"))
+    v = Float64(value)
+    _check(@ccall libporebed.pb_phi_model_set_setup(m::Ptr{Cvoid}, index::Int32, v::Float64)::Int32)
+    return m
+end
+
+"""
+    add_fit!(m::PhiModel, quantity, fit::Fit; fit_model = PB_MODEL_BEST, x_unit) -> m
+
+Add (or replace) the function of `quantity` (a key of [`PHI_QUANTITY_KEYS`](@ref) or its index)
+of the Phi model `m` from a [`Fit`](@ref) (a builder call): the Table 2 model `fit_model` of
+`fit` (`PB_MODEL_M1` .. `PB_MODEL_M6`, or `PB_MODEL_BEST` for the one AIC selected), kept
+exactly as fitted — its internal parameters and covariance — so that the Phi model gives
+[`fit_eval`](@ref)'s values and the fit's uncertainty. The fit's x must be σ in units of
+`x_unit` metres (`x_unit = 1e-3` when x is σ in mm, as in the paper; required) and its y the
+quantity in SI units at the model's d_mean; the fitted range is that of the fit's x. A model
+that was not fitted or is degenerate throws a [`PoreBedError`](@ref) (`PB_ERR_OUT_OF_RANGE`),
+`PB_MODEL_BEST` of a fit none of whose models converged `PB_ERR_NOT_CONVERGED`.
+"""
+function add_fit!(m::PhiModel, quantity, fit::Fit; fit_model::Integer = PB_MODEL_BEST, x_unit::Real)
+    q = _phi_quantity("add_fit!", quantity)
+    fm = _cint(Int32, "add_fit!", "fit_model", fit_model)
+    xu = Float64(x_unit)
+    _check(@ccall libporebed.pb_phi_model_add_fit(m::Ptr{Cvoid}, q::Int32, fit::Ptr{Cvoid}, fm::Int32, xu::Float64)::Int32)
+    return m
+end
+
+"""
+    add_function!(m::PhiModel, quantity, fit_model, params::AbstractVector; x_unit, x_min,
+                  x_max, covariance = nothing, n_points = 0) -> m
+
+Add (or replace) the function of `quantity` (a key of [`PHI_QUANTITY_KEYS`](@ref) or its index)
+of the Phi model `m` from printed parameters (a builder call), e.g. a published function:
+y = f(x; `params`) of Table 2 model `fit_model` (`PB_MODEL_M1` .. `PB_MODEL_M6`) with
+x = σ/`x_unit` (σ in mm for `x_unit = 1e-3`) and y the quantity in SI units at the model's
+d_mean. E.g. the paper's Eq. 20:
+`add_function!(m, :tau, PB_MODEL_M4, [1.208, 0.006, 1.54]; x_unit = 1e-3, x_min = 0.0001, x_max = 1.15)`.
+
+- `params` — the `model_param_count(fit_model)` finite parameters (M4/M5 with p3 = 0, a
+  constant, is refused: give it as M1 with p2 = 0)
+- `x_unit` [m] > 0, `x_min` <= `x_max` — the range of x it holds on (x_min > 0 for M5/M6); all
+  three required
+- `covariance` — `nothing` (unknown), or the k × k symmetric positive definite covariance
+  matrix of `params`
+- `n_points` — the number of points it was fitted to, 0 when not known
+"""
+function add_function!(m::PhiModel, quantity, fit_model::Integer, params::AbstractVector;
+                       x_unit::Real, x_min::Real, x_max::Real, covariance = nothing,
+                       n_points::Integer = 0)
+    q = _phi_quantity("add_function!", quantity)
+    fm = _cint(Int32, "add_function!", "fit_model", fit_model)
+    p = collect(Float64, params)
+    k = _cint(Int32, "add_function!", "n_params", length(p))
+    xu, lo, hi = Float64(x_unit), Float64(x_min), Float64(x_max)
+    np = _cint(Int64, "add_function!", "n_points", n_points)
+    if covariance === nothing
+        _check(@ccall libporebed.pb_phi_model_add_function(m::Ptr{Cvoid}, q::Int32, fm::Int32, k::Int32, p::Ptr{Float64}, C_NULL::Ptr{Float64}, xu::Float64, lo::Float64, hi::Float64, np::Int64)::Int32)
+    else
+        # The C library reads k^2 values: the matrix must be k × k.
+        covariance isa AbstractMatrix && size(covariance) == (length(p), length(p)) ||
+            throw(PoreBedError(PB_ERR_INVALID_ARGUMENT,
+                "PoreBed.add_function!: covariance is " *
+                (covariance isa AbstractMatrix ? "$(size(covariance, 1)) × $(size(covariance, 2))" : "a $(typeof(covariance))") *
+                "; it must be nothing or a $(length(p)) × $(length(p)) matrix (k × k for the k params)"))
+        # Row-major for C: row 1 of the matrix, then row 2, ...
+        c = vec(permutedims(collect(Float64, covariance)))
+        _check(@ccall libporebed.pb_phi_model_add_function(m::Ptr{Cvoid}, q::Int32, fm::Int32, k::Int32, p::Ptr{Float64}, c::Ptr{Float64}, xu::Float64, lo::Float64, hi::Float64, np::Int64)::Int32)
+    end
+    return m
+end
+
+"""
+    write_json(model::PhiModel, path::AbstractString) -> String
+
+Write `model` to `path` as JSON in the current format version (what [`load_phi_model`](@ref)
+reads, bit for bit the same model). Written under a temporary name and renamed, so `path` is
+never left half-written. Returns `path`; a model without functions throws a
+[`PoreBedError`](@ref) `PB_ERR_OUT_OF_RANGE`, a path that cannot be written `PB_ERR_IO`.
+"""
+function write_json(m::PhiModel, path::AbstractString)
+    p = _cstring_arg("write_json", "path", path)
+    _check(@ccall libporebed.pb_phi_model_write(m::Ptr{Cvoid}, p::Cstring)::Int32)
+    return p
+end
+
+"""
+    phi_quantity_count() -> Int
+
+Number of quantities a [`PhiModel`](@ref) of the running library can hold (`PB_PHI_COUNT` for
+this binding; [`phi_eval`](@ref) returns the first `PB_PHI_COUNT`).
+"""
+phi_quantity_count() = Int(@ccall libporebed.pb_phi_quantity_count()::Int32)
+
+"""
+    phi_quantity_key(i::Integer) -> String
+
+Key of quantity `i` (1-based, 1..[`phi_quantity_count()`](@ref)), e.g.
+`phi_quantity_key(9) == "S0_carman"` (the model file's key); the same names as
+[`PHI_QUANTITY_KEYS`](@ref). An `i` out of range throws a [`PoreBedError`](@ref)
+(`PB_ERR_OUT_OF_RANGE`).
+"""
+function phi_quantity_key(i::Integer)
+    index = _list_index("phi_quantity_key", i, phi_quantity_count())
+    return unsafe_string(@ccall libporebed.pb_phi_quantity_key(index::Int32)::Cstring)
+end
+
+"""
+    phi_quantity_unit(quantity) -> String
+
+SI unit of `quantity` (a key of [`PHI_QUANTITY_KEYS`](@ref) or its index), e.g.
+`phi_quantity_unit(:S0_carman) == "1/m"`, `"m^2"` for `:K`, `"1"` for a dimensionless one.
+"""
+function phi_quantity_unit(quantity)
+    index = _phi_quantity("phi_quantity_unit", quantity)
+    return unsafe_string(@ccall libporebed.pb_phi_quantity_unit(index::Int32)::Cstring)
+end
+
+"""
+    phi_quantity_length_power(quantity) -> Int
+
+The power p of length in the dimension of `quantity` (a key of [`PHI_QUANTITY_KEYS`](@ref) or
+its index): its value scales as d_mean^p between geometrically similar beds, e.g. -1 for
+`:S0_carman` [1/m], 2 for `:K` [m^2], 0 for `:porosity`.
+"""
+function phi_quantity_length_power(quantity)
+    index = _phi_quantity("phi_quantity_length_power", quantity)
+    power = Ref{Int32}(0)
+    _check(@ccall libporebed.pb_phi_quantity_length_power(index::Int32, power::Ref{Int32})::Int32)
+    return Int(power[])
+end
+
+"""
+    phi_setup_count() -> Int
+
+Number of setup values of the running library (`PB_PHI_SETUP_COUNT` for this binding;
+[`phi_setup`](@ref) returns the first `PB_PHI_SETUP_COUNT`).
+"""
+phi_setup_count() = Int(@ccall libporebed.pb_phi_setup_value_count()::Int32)
+
+"""
+    phi_setup_key(i::Integer) -> String
+
+Key of setup value `i` (1-based, 1..[`phi_setup_count()`](@ref)), e.g.
+`phi_setup_key(1) == "d_mean"`; the same names as [`PHI_SETUP_KEYS`](@ref). An `i` out of range
+throws a [`PoreBedError`](@ref) (`PB_ERR_OUT_OF_RANGE`).
+"""
+function phi_setup_key(i::Integer)
+    index = _list_index("phi_setup_key", i, phi_setup_count())
+    return unsafe_string(@ccall libporebed.pb_phi_setup_key(index::Int32)::Cstring)
+end
+
+"""
+    phi_setup_unit(key) -> String
+
+SI unit of a setup value (a key of [`PHI_SETUP_KEYS`](@ref) or its index), e.g.
+`phi_setup_unit(:d_mean) == "m"`, `"1"` for the others.
+"""
+function phi_setup_unit(key)
+    index = _phi_setup_index("phi_setup_unit", key)
+    return unsafe_string(@ccall libporebed.pb_phi_setup_unit(index::Int32)::Cstring)
 end
 
 # ---- load-time checks -----------------------------------------------------------------------

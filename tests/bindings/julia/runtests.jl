@@ -94,6 +94,44 @@ function moved_centre(k, centre)
     return c
 end
 
+# The Phi model tests (Phi(sigma) at run time). The paper's Eqs. 11, 19 and 20 (set A, sigma in
+# mm): the container porosity, S0_carman [1/m] and the PTM tortuosity.
+eq11(s) = 0.4124 - 0.0005 * s - 0.0013 * s^2
+eq19(s) = 1001 - 9.6 * exp(2 * s)
+eq20(s) = 1.208 + 0.006 * exp(1.54 * s)
+const PAPER_RANGE = (x_unit = 1e-3, x_min = 0.0001, x_max = 1.15)   # sigma in mm over the paper's range
+# A made-up K(sigma) = p1 + p2 sigma [m^2] (sigma in mm) with a covariance [m^4, m^4/mm, m^4/mm^2].
+const K_PARAMS = [6.5e-9, 3e-10]
+const K_COVARIANCE = [4e-22 1e-23; 1e-23 1e-22]
+# The paper's Eqs. 11, 19 and 20 given as printed functions, and that K, at the paper's d_mean.
+function hand_built_model()
+    m = PhiModel(D_MEAN)
+    add_function!(m, :porosity, PB_MODEL_M2, [0.4124, -0.0005, -0.0013]; PAPER_RANGE...)
+    add_function!(m, :S0_carman, PB_MODEL_M4, [1001, -9.6, 2]; PAPER_RANGE...)
+    add_function!(m, :tau, PB_MODEL_M4, [1.208, 0.006, 1.54]; PAPER_RANGE...)
+    add_function!(m, :K, PB_MODEL_M1, K_PARAMS; covariance = K_COVARIANCE, n_points = 25, PAPER_RANGE...)
+    return m
+end
+# Study-like data at the paper's sigmas [mm]: f(sigma) with a deterministic "noise" of relative
+# size `noise` (a sine of the point's number, so that the fits have residuals and covariances).
+noisy(f, noise, phase) = [f(s) * (1 + noise * sin(phase * i)) for (i, s) in enumerate(SIGMAS_MM)]
+porosity_like(s) = 0.413 - 0.004 * s + 0.006 * s^2
+s0_like(s) = 1000 - 12 * exp(1.5 * s)
+k_like(s) = 6.5e-9 * (1 + 0.05 * s)
+# A valid hand-written model file (printed parameters in x = sigma/d_mean only), as in the C tests,
+# with a quantity of a newer porebed, which the reader skips with a warning.
+const HAND_WRITTEN_MODEL = """
+{"format": "porebed-phi-model", "format_version": 1, "name": "hand",
+ "setup": {"d_mean": 0.002, "porosity": 0.4},
+ "quantities": {
+  "porosity": {"unit": "1", "length_power": 0, "model": "M2", "params": [0.41, -0.01, 0.02],
+               "covariance": [[1e-6, 0, 0], [0, 1e-6, 0], [0, 0, 1e-6]], "range": [0.0, 0.2]},
+  "S0_carman": {"unit": "1/m", "length_power": -1, "model": "M4", "params": [6.1, -0.07, 9.6],
+                "range": [0.0, 0.2]},
+  "future_quantity": {"unit": "1", "length_power": 0, "model": "M1", "params": [1.0, 2.0],
+                      "range": [0.0, 0.2]}}}
+"""
+
 # The exception that f() throws, or nothing.
 function thrown(f)
     try
@@ -172,7 +210,8 @@ end
 
 # The groups of the bad-input matrix, in the order of the summary line.
 const MATRIX_GROUPS = ["distributions, fits and closures", "beds and the Radius Expansion Method",
-                       "geometric tortuosity", "permeability", "memory limit", "destroyed handles"]
+                       "geometric tortuosity", "permeability", "Phi models", "memory limit",
+                       "destroyed handles"]
 
 # (group, case, call, status, needle) of each row of `rows` = (case, call, status, needle).
 tagged(group, rows) = [(group, row...) for row in rows]
@@ -186,7 +225,8 @@ tagged(group, rows) = [(group, row...) for row in rows]
 function bad_input_cases(good::Distribution, closed::Distribution, good_fit::Fit, closed_fit::Fit,
                          good_bed::Bed, closed_bed::Bed, ptm_bed::Bed, ptm_result::TortuosityResult,
                          closed_result::TortuosityResult, pore_bed::Bed, pore_result::PermeabilityResult,
-                         closed_pore_result::PermeabilityResult, files)
+                         closed_pore_result::PermeabilityResult, phi_a::PhiModel, closed_phi::PhiModel,
+                         builder::PhiModel, files)
     OOR, INV, NUL = "PB_ERR_OUT_OF_RANGE", "PB_ERR_INVALID_ARGUMENT", "PB_ERR_NULL_POINTER"
     IO_, PARSE = "PB_ERR_IO", "PB_ERR_PARSE"
     d3 = [1e-3, 2e-3, 3e-3]
@@ -472,6 +512,150 @@ function bad_input_cases(good::Distribution, closed::Distribution, good_fit::Fit
         ("pore: write_vtk onto a directory", () -> write_vtk(pore_result, files.dir), IO_, files.dir),
         ("pore: closed options (get, tolerance)", () -> closed_pore_options()["tolerance"], NUL, "options"),
     ]
+    phi = [
+        # Phi models: files, built-ins, the builder, text, setup, quantities, evaluation, closures
+        # for one cell and for many, and the lists. Cells are counted from 0 in the C messages.
+        ("phi: load a missing file", () -> load_phi_model(files.missing_model), IO_, files.missing_model),
+        ("phi: load a directory", () -> load_phi_model(files.dir), IO_, files.dir),
+        ("phi: load a file that is not JSON", () -> load_phi_model(files.junk), PARSE, "$(files.junk): not valid JSON"),
+        ("phi: load a model without setup", () -> load_phi_model(files.no_setup_model), PARSE, "\"setup\" is missing"),
+        ("phi: load a newer format_version", () -> load_phi_model(files.newer_model), "PB_ERR_UNSUPPORTED", "is newer"),
+        ("phi: load an empty path", () -> load_phi_model(""), IO_, "cannot open"),
+        ("phi: load a path with a NUL", () -> load_phi_model("model\0.json"), INV, "path"),
+        ("phi: builtin \"paper-C\"", () -> builtin_phi_model("paper-C"), OOR, "paper-A and paper-B"),
+        ("phi: builtin empty name", () -> builtin_phi_model(""), OOR, "not a built-in model"),
+        ("phi: builtin name with a NUL", () -> builtin_phi_model("paper-A\0"), INV, "name"),
+        ("phi_builtin_name(0)", () -> phi_builtin_name(0), OOR, "i = 0"),
+        ("phi_builtin_name(count + 1)", () -> phi_builtin_name(phi_builtin_count() + 1), OOR, "i = $(phi_builtin_count() + 1)"),
+        ("phi: create d_mean = 0", () -> PhiModel(0.0), OOR, "d_mean = 0"),
+        ("phi: create d_mean < 0", () -> PhiModel(-D_MEAN), OOR, "d_mean = -0.006072"),
+        ("phi: create d_mean = NaN", () -> PhiModel(NaN), INV, "d_mean = NaN"),
+        ("phi: create d_mean = Inf", () -> PhiModel(Inf), INV, "d_mean = Inf"),
+        ("closed phi model: info", () -> info(closed_phi), NUL, "model"),
+        ("closed phi model: phi_text", () -> phi_text(closed_phi, :name), NUL, "model"),
+        ("closed phi model: phi_setup", () -> phi_setup(closed_phi), NUL, "model"),
+        ("closed phi model: phi_quantity", () -> phi_quantity(closed_phi, :tau), NUL, "model"),
+        ("closed phi model: phi_params", () -> phi_params(closed_phi, :tau), NUL, "model"),
+        ("closed phi model: phi_eval", () -> phi_eval(closed_phi, D_MEAN, SIGMA), NUL, "model"),
+        ("closed phi model: closure", () -> closure(closed_phi, PB_LAW_ERGUN, D_MEAN, SIGMA), NUL, "model"),
+        ("closed phi model: closure_cells", () -> closure_cells(closed_phi, PB_LAW_ERGUN, [D_MEAN], [SIGMA]), NUL, "model"),
+        ("closed phi model: set_text!", () -> set_text!(closed_phi, :name, "x"), NUL, "model"),
+        ("closed phi model: set_setup!", () -> set_setup!(closed_phi, :seeds, 3), NUL, "model"),
+        ("closed phi model: add_fit!", () -> add_fit!(closed_phi, :porosity, good_fit; x_unit = 1e-3), NUL, "model"),
+        ("closed phi model: add_function!", () -> add_function!(closed_phi, :tau, PB_MODEL_M1, [1.2, 0.01]; x_unit = 1e-3, x_min = 0, x_max = 1), NUL, "model"),
+        ("closed phi model: write_json", () -> write_json(closed_phi, files.unused), NUL, "model"),
+        # Text fields: by PB_PHI_FIELD_* value (the C library checks the range) or by name.
+        ("phi_text: field = 10", () -> phi_text(phi_a, 10), OOR, "field = 10"),
+        ("phi_text: field = -1", () -> phi_text(phi_a, -1), OOR, "field = -1"),
+        ("phi_text: field beyond Int32", () -> phi_text(phi_a, 2^40), OOR, "field"),
+        ("phi_text: unknown field name", () -> phi_text(phi_a, :nope), INV, "field = :nope"),
+        ("phi_text: field = true (not a field)", () -> phi_text(phi_a, true), INV, "field = true"),
+        # Quantities: by key or 1-based index.
+        ("phi_quantity: quantity = 0", () -> phi_quantity(phi_a, 0), OOR, "quantity = 0"),
+        ("phi_quantity: quantity = count + 1", () -> phi_quantity(phi_a, phi_quantity_count() + 1), OOR, "quantity = $(phi_quantity_count() + 1)"),
+        ("phi_quantity: unknown key", () -> phi_quantity(phi_a, :nope), INV, "quantity = :nope"),
+        ("phi_quantity: key with a NUL", () -> phi_quantity(phi_a, "tau\0"), INV, "quantity"),
+        ("phi_quantity: quantity = 1.0 (not an index)", () -> phi_quantity(phi_a, 1.0), INV, "quantity = 1.0"),
+        ("phi_params: a quantity the model lacks", () -> phi_params(phi_a, :K), OOR, "no function for it"),
+        ("phi_params: quantity = -1", () -> phi_params(phi_a, -1), OOR, "quantity = -1"),
+        # Evaluation and the range policy.
+        ("phi_eval: d_mean = 0", () -> phi_eval(phi_a, 0.0, SIGMA), OOR, "d_mean = 0"),
+        ("phi_eval: d_mean = NaN", () -> phi_eval(phi_a, NaN, SIGMA), INV, "d_mean = NaN"),
+        ("phi_eval: sigma < 0", () -> phi_eval(phi_a, D_MEAN, -1e-4), OOR, "sigma = -0.0001"),
+        ("phi_eval: sigma = Inf", () -> phi_eval(phi_a, D_MEAN, Inf), INV, "sigma = Inf"),
+        ("phi_eval: outside the fitted range", () -> phi_eval(phi_a, D_MEAN, 1.5e-3), OOR, "PB_PHI_EXTRAPOLATE"),
+        ("phi_eval: sigma = 0, below the fitted range", () -> phi_eval(phi_a, D_MEAN, 0.0), OOR, "outside the fitted range"),
+        ("phi_eval: extrapolate = 1 (not a Bool)", () -> phi_eval(phi_a, D_MEAN, SIGMA; extrapolate = 1), INV, "extrapolate"),
+        # One cell.
+        ("phi closure: law = 8", () -> closure(phi_a, 8, D_MEAN, SIGMA), OOR, "law = 8"),
+        ("phi closure: law = -1", () -> closure(phi_a, -1, D_MEAN, SIGMA), OOR, "law = -1"),
+        ("phi closure: a network law without K", () -> closure(phi_a, PB_LAW_NETWORK_ERGUN, D_MEAN, SIGMA), "PB_ERR_UNSUPPORTED", "no function for K"),
+        ("phi closure: paper-B has no porosity", () -> closure(builtin_phi_model("paper-B"), PB_LAW_ERGUN, D_MEAN, SIGMA), "PB_ERR_UNSUPPORTED", "no function for porosity"),
+        ("phi closure: mu = 0", () -> closure(phi_a, PB_LAW_ERGUN, D_MEAN, SIGMA; mu = 0), OOR, "mu = 0"),
+        ("phi closure: rho < 0", () -> closure(phi_a, PB_LAW_ERGUN, D_MEAN, SIGMA; rho = -1), OOR, "rho = -1"),
+        ("phi closure: velocity = NaN", () -> closure(phi_a, PB_LAW_ERGUN, D_MEAN, SIGMA; velocity = NaN), INV, "velocity = NaN"),
+        ("phi closure: d_mean < 0", () -> closure(phi_a, PB_LAW_ERGUN, -D_MEAN, SIGMA), OOR, "d_mean"),
+        ("phi closure: sigma = NaN", () -> closure(phi_a, PB_LAW_ERGUN, D_MEAN, NaN), INV, "sigma = NaN"),
+        ("phi closure: outside the fitted range", () -> closure(phi_a, PB_LAW_ERGUN, D_MEAN, 2e-3), OOR, "PB_PHI_EXTRAPOLATE"),
+        ("phi closure: extrapolated porosity outside (0, 1)", () -> closure(phi_a, PB_LAW_ERGUN, D_MEAN, 30e-3; extrapolate = true), OOR, "is outside (0, 1)"),
+        ("phi closure: extrapolate = \"yes\"", () -> closure(phi_a, PB_LAW_ERGUN, D_MEAN, SIGMA; extrapolate = "yes"), INV, "extrapolate"),
+        # Many cells.
+        ("phi cells: mismatched lengths", () -> closure_cells(phi_a, PB_LAW_ERGUN, [D_MEAN, D_MEAN], [SIGMA]), INV, "sigma"),
+        ("phi cells: a cell outside the fitted range", () -> closure_cells(phi_a, PB_LAW_ERGUN, fill(D_MEAN, 3), [1e-4, 3e-3, 2e-4]), OOR, "cell 1"),
+        ("phi cells: keep_invalid keeps no refused input", () -> closure_cells(phi_a, PB_LAW_ERGUN, fill(D_MEAN, 3), [1e-4, 3e-3, 2e-4]; keep_invalid = true), OOR, "cell 1"),
+        ("phi cells: sigma < 0", () -> closure_cells(phi_a, PB_LAW_ERGUN, fill(D_MEAN, 3), [1e-4, -1.0, 2e-4]), OOR, "sigma[1]"),
+        ("phi cells: sigma = NaN", () -> closure_cells(phi_a, PB_LAW_ERGUN, fill(D_MEAN, 3), [1e-4, NaN, 2e-4]), INV, "sigma[1]"),
+        ("phi cells: d_mean = 0", () -> closure_cells(phi_a, PB_LAW_ERGUN, [D_MEAN, 0.0], [1e-4, 1e-4]), OOR, "d_mean[1]"),
+        ("phi cells: an invalid extrapolated cell", () -> closure_cells(phi_a, PB_LAW_ERGUN, fill(D_MEAN, 3), [1e-4, 30e-3, 2e-4]; extrapolate = true), OOR, "cell 1"),
+        ("phi cells: law = 8", () -> closure_cells(phi_a, 8, [D_MEAN], [SIGMA]), OOR, "law = 8"),
+        ("phi cells: a network law without K", () -> closure_cells(phi_a, PB_LAW_NETWORK_MACDONALD_ROUGH, [D_MEAN], [SIGMA]), "PB_ERR_UNSUPPORTED", "no function for K"),
+        ("phi cells: keep_invalid = 1 (not a Bool)", () -> closure_cells(phi_a, PB_LAW_ERGUN, [D_MEAN], [SIGMA]; keep_invalid = 1), INV, "keep_invalid"),
+        ("phi cells: extrapolate = nothing", () -> closure_cells(phi_a, PB_LAW_ERGUN, [D_MEAN], [SIGMA]; extrapolate = nothing), INV, "extrapolate"),
+        # The builder: text fields.
+        ("set_text!: PB_PHI_FIELD_ORIGIN is read-only", () -> set_text!(builder, PB_PHI_FIELD_ORIGIN, "x"), OOR, "read-only"),
+        ("set_text!: :origin is read-only", () -> set_text!(builder, :origin, "x"), OOR, "read-only"),
+        ("set_text!: field = 10", () -> set_text!(builder, 10, "x"), OOR, "field = 10"),
+        ("set_text!: unknown field name", () -> set_text!(builder, :nope, "x"), INV, "field = :nope"),
+        ("set_text!: a SHA-256 of 3 digits", () -> set_text!(builder, :source_sha256, "abc"), INV, "SHA-256"),
+        ("set_text!: a SHA-256 with a non-hex digit", () -> set_text!(builder, PB_PHI_FIELD_SOURCE_SHA256, "g"^64), INV, "SHA-256"),
+        ("set_text!: a control character", () -> set_text!(builder, :name, "a\nb"), INV, "control character"),
+        ("set_text!: a NUL", () -> set_text!(builder, :name, "a\0b"), INV, "value"),
+        ("set_text!: 4097 bytes", () -> set_text!(builder, :description, "x"^4097), OOR, "4096"),
+        # The builder: setup values.
+        ("set_setup!: d_mean is fixed", () -> set_setup!(builder, :d_mean, 1e-3), OOR, "PB_PHI_SETUP_D_MEAN"),
+        ("set_setup!: seeds = 2.5", () -> set_setup!(builder, :seeds, 2.5), OOR, "whole number"),
+        ("set_setup!: n_particles = 0", () -> set_setup!(builder, :n_particles, 0), OOR, "value = 0"),
+        ("set_setup!: porosity = 1.5", () -> set_setup!(builder, "porosity", 1.5), OOR, "value = 1.5"),
+        ("set_setup!: expansion_factor = Inf", () -> set_setup!(builder, :expansion_factor, Inf), INV, "value = Inf"),
+        ("set_setup!: beds = -Inf (by index)", () -> set_setup!(builder, 7, -Inf), INV, "value = -Inf"),
+        ("set_setup!: key = 0", () -> set_setup!(builder, 0, 1), OOR, "key = 0"),
+        ("set_setup!: key = count + 1", () -> set_setup!(builder, phi_setup_count() + 1, 1), OOR, "key = $(phi_setup_count() + 1)"),
+        ("set_setup!: unknown key", () -> set_setup!(builder, :nope, 1), INV, "key = :nope"),
+        ("set_setup!: value not a number", () -> set_setup!(builder, :seeds, "3"), INV, "value = \"3\""),
+        # The builder: functions from a fit.
+        ("add_fit!: fit_model = 9", () -> add_fit!(builder, :porosity, good_fit; fit_model = 9, x_unit = 1e-3), OOR, "model = 9"),
+        ("add_fit!: fit_model beyond Int32", () -> add_fit!(builder, :porosity, good_fit; fit_model = 2^40, x_unit = 1e-3), OOR, "fit_model"),
+        ("add_fit!: M3 was not fitted (4 points)", () -> add_fit!(builder, :porosity, good_fit; fit_model = PB_MODEL_M3, x_unit = 1e-3), OOR, "M3 was not fitted"),
+        ("add_fit!: x_unit = 0", () -> add_fit!(builder, :porosity, good_fit; x_unit = 0), OOR, "x_unit = 0"),
+        ("add_fit!: x_unit = NaN", () -> add_fit!(builder, :porosity, good_fit; x_unit = NaN), INV, "x_unit = NaN"),
+        ("add_fit!: quantity = 0", () -> add_fit!(builder, 0, good_fit; x_unit = 1e-3), OOR, "quantity = 0"),
+        ("add_fit!: unknown quantity", () -> add_fit!(builder, :nope, good_fit; x_unit = 1e-3), INV, "quantity = :nope"),
+        ("add_fit!: closed fit", () -> add_fit!(builder, :porosity, closed_fit; x_unit = 1e-3), NUL, "fit"),
+        # The builder: functions from printed parameters.
+        ("add_function!: 2 params for M4", () -> add_function!(builder, :tau, PB_MODEL_M4, [1.208, 0.006]; x_unit = 1e-3, x_min = 0.0001, x_max = 1.15), OOR, "n_params = 2"),
+        ("add_function!: fit_model = 7", () -> add_function!(builder, :tau, 7, [1.0, 2.0]; x_unit = 1e-3, x_min = 0, x_max = 1), OOR, "model = 7"),
+        ("add_function!: fit_model = 0 (not a model)", () -> add_function!(builder, :tau, PB_MODEL_BEST, [1.0, 2.0]; x_unit = 1e-3, x_min = 0, x_max = 1), OOR, "model = 0"),
+        ("add_function!: p3 = 0 for M4", () -> add_function!(builder, :tau, PB_MODEL_M4, [1.2, 0.006, 0.0]; x_unit = 1e-3, x_min = 0, x_max = 1), INV, "params[2] = 0"),
+        ("add_function!: params NaN", () -> add_function!(builder, :tau, PB_MODEL_M4, [1.2, NaN, 1.54]; x_unit = 1e-3, x_min = 0, x_max = 1), INV, "params[1]"),
+        ("add_function!: covariance not positive definite", () -> add_function!(builder, :tau, PB_MODEL_M4, [1.208, 0.006, 1.54]; covariance = [1.0 0 0; 0 -1 0; 0 0 1], x_unit = 1e-3, x_min = 0, x_max = 1), INV, "not positive definite"),
+        ("add_function!: covariance not symmetric", () -> add_function!(builder, :tau, PB_MODEL_M4, [1.208, 0.006, 1.54]; covariance = [1.0 0.5 0; 0 1 0; 0 0 1], x_unit = 1e-3, x_min = 0, x_max = 1), INV, "not symmetric"),
+        ("add_function!: covariance NaN", () -> add_function!(builder, :tau, PB_MODEL_M4, [1.208, 0.006, 1.54]; covariance = [NaN 0 0; 0 1 0; 0 0 1], x_unit = 1e-3, x_min = 0, x_max = 1), INV, "covariance[0][0] = NaN"),
+        ("add_function!: covariance 2 × 2 for 3 params", () -> add_function!(builder, :tau, PB_MODEL_M4, [1.208, 0.006, 1.54]; covariance = [1.0 0; 0 1], x_unit = 1e-3, x_min = 0, x_max = 1), INV, "covariance is 2 × 2"),
+        ("add_function!: covariance a vector", () -> add_function!(builder, :tau, PB_MODEL_M4, [1.208, 0.006, 1.54]; covariance = [1.0, 0, 0], x_unit = 1e-3, x_min = 0, x_max = 1), INV, "covariance"),
+        ("add_function!: x_min > x_max", () -> add_function!(builder, :tau, PB_MODEL_M4, [1.208, 0.006, 1.54]; x_unit = 1e-3, x_min = 1.15, x_max = 0.0001), OOR, "x_min = 1.15"),
+        ("add_function!: M6 from x_min = 0", () -> add_function!(builder, :tau, PB_MODEL_M6, [1.0, 2.0]; x_unit = 1e-3, x_min = 0, x_max = 1), OOR, "x > 0"),
+        ("add_function!: x_unit = 0", () -> add_function!(builder, :tau, PB_MODEL_M1, [1.2, 0.01]; x_unit = 0, x_min = 0, x_max = 1), OOR, "x_unit = 0"),
+        ("add_function!: x_max = Inf", () -> add_function!(builder, :tau, PB_MODEL_M1, [1.2, 0.01]; x_unit = 1e-3, x_min = 0, x_max = Inf), INV, "x_max = Inf"),
+        ("add_function!: n_points = -1", () -> add_function!(builder, :tau, PB_MODEL_M1, [1.2, 0.01]; x_unit = 1e-3, x_min = 0, x_max = 1, n_points = -1), OOR, "n_points = -1"),
+        ("add_function!: unknown quantity", () -> add_function!(builder, "nope", PB_MODEL_M1, [1.2, 0.01]; x_unit = 1e-3, x_min = 0, x_max = 1), INV, "quantity = \"nope\""),
+        # Writing.
+        ("write_json: a model without functions", () -> write_json(PhiModel(D_MEAN), files.unused), OOR, "holds no function"),
+        ("write_json: unwritable path", () -> write_json(builder, "/nonexistent-dir/model.json"), IO_, "/nonexistent-dir/model.json"),
+        ("write_json: onto a directory", () -> write_json(builder, files.dir), IO_, files.dir),
+        ("write_json: empty path", () -> write_json(builder, ""), INV, "path is empty"),
+        ("write_json: path with a NUL", () -> write_json(builder, "model\0.json"), INV, "path"),
+        # The lists.
+        ("phi_quantity_key(0)", () -> phi_quantity_key(0), OOR, "i = 0"),
+        ("phi_quantity_key(count + 1)", () -> phi_quantity_key(phi_quantity_count() + 1), OOR, "i = $(phi_quantity_count() + 1)"),
+        ("phi_quantity_unit(0)", () -> phi_quantity_unit(0), OOR, "quantity = 0"),
+        ("phi_quantity_unit(:nope)", () -> phi_quantity_unit(:nope), INV, "quantity = :nope"),
+        ("phi_quantity_length_power(count + 1)", () -> phi_quantity_length_power(phi_quantity_count() + 1), OOR, "quantity = $(phi_quantity_count() + 1)"),
+        ("phi_quantity_length_power(:nope)", () -> phi_quantity_length_power(:nope), INV, "quantity = :nope"),
+        ("phi_setup_key(0)", () -> phi_setup_key(0), OOR, "i = 0"),
+        ("phi_setup_key(-1)", () -> phi_setup_key(-1), OOR, "i = -1"),
+        ("phi_setup_unit(count + 1)", () -> phi_setup_unit(phi_setup_count() + 1), OOR, "key = $(phi_setup_count() + 1)"),
+        ("phi_setup_unit(:nope)", () -> phi_setup_unit(:nope), INV, "key = :nope"),
+    ]
     more_psd_fit_closure = [
         # More distributions: +-Inf, extremes, out-of-range enums, a closed distribution.
         ("d_mean = Inf", () -> gaussian(Inf, SIGMA), INV, "d_mean"),
@@ -511,6 +695,10 @@ function bad_input_cases(good::Distribution, closed::Distribution, good_fit::Fit
         ("closed fit: model_stderrs", () -> model_stderrs(closed_fit), NUL, "fit"),
         ("closed fit: model_note", () -> model_note(closed_fit), NUL, "fit"),
         ("closed fit: model_info", () -> model_info(closed_fit), NUL, "fit"),
+        ("closed fit: model_covariance", () -> model_covariance(closed_fit), NUL, "fit"),
+        ("model_covariance: model = 9", () -> model_covariance(good_fit, 9), OOR, "model"),
+        ("model_covariance: model beyond Int32", () -> model_covariance(good_fit, 2^40), OOR, "model"),
+        ("model_covariance: M3 was not fitted (4 points)", () -> model_covariance(good_fit, PB_MODEL_M3), OOR, "M3 was not fitted"),
         ("model_eval: x = NaN", () -> model_eval(PB_MODEL_M1, [1.0, 2.0], [NaN]), INV, "x[0]"),
         ("model_eval: model = 7", () -> model_eval(7, [1.0, 2.0], [1.0]), OOR, "model"),
         ("sensitivity: y_base = 0", () -> sensitivity(0.5, 0.0, [0.6], [1.1]), OOR, "y_base"),
@@ -603,6 +791,8 @@ function bad_input_cases(good::Distribution, closed::Distribution, good_fit::Fit
     new_fit() = fit_models([1.0, 2.0, 3.0, 4.0], [1.0, 2.5, 2.0, 4.5])
     new_ptm_result() = tortuosity(ptm_bed; nx = 2, ny = 2)
     new_pore_result() = permeability(pore_bed; options = (tau_nx = 1, tau_ny = 1))
+    new_phi() = builtin_phi_model("paper-A")
+    DEAD_PHI = "model is not a live pb_phi_model"
     destroyed = [
         ("destroyed psd: info", () -> with_dead(info, paper), DEAD, "psd is not a live pb_psd"),
         ("destroyed psd: nbins", () -> with_dead(nbins, paper), DEAD, "psd is not a live pb_psd"),
@@ -622,6 +812,8 @@ function bad_input_cases(good::Distribution, closed::Distribution, good_fit::Fit
         ("destroyed fit: fit_residuals", () -> with_dead(f -> fit_residuals(f, PB_MODEL_M2), new_fit), DEAD, "fit is not a live pb_fit"),
         ("destroyed fit: fit_eval", () -> with_dead(f -> fit_eval(f, [1.5]), new_fit), DEAD, "fit is not a live pb_fit"),
         ("destroyed fit: fit_sensitivity", () -> with_dead(f -> fit_sensitivity(f, 2.0, [3.0]), new_fit), DEAD, "fit is not a live pb_fit"),
+        ("destroyed fit: model_covariance", () -> with_dead(f -> model_covariance(f, PB_MODEL_M2), new_fit), DEAD, "fit is not a live pb_fit"),
+        ("destroyed fit: add_fit! to a live model", () -> with_dead(f -> add_fit!(builder, :porosity, f; x_unit = 1e-3), new_fit), DEAD, "fit is not a live pb_fit"),
         ("destroyed fit: closed again (no-op)", () -> with_dead(close, new_fit), nothing, nothing),
         ("destroyed bed: info", () -> with_dead(info, two_sphere_bed), DEAD, "bed is not a live pb_bed"),
         ("destroyed bed: nspheres", () -> with_dead(nspheres, two_sphere_bed), DEAD, "bed is not a live pb_bed"),
@@ -659,12 +851,27 @@ function bad_input_cases(good::Distribution, closed::Distribution, good_fit::Fit
         ("destroyed pore result: throats", () -> with_dead(throats, new_pore_result), DEAD, "result is not a live pb_pore_result"),
         ("destroyed pore result: write_vtk", () -> with_dead(r -> write_vtk(r, files.unused), new_pore_result), DEAD, "result is not a live pb_pore_result"),
         ("destroyed pore result: closed again (no-op)", () -> with_dead(close, new_pore_result), nothing, nothing),
+        ("destroyed phi model: info", () -> with_dead(info, new_phi), DEAD, DEAD_PHI),
+        ("destroyed phi model: show", () -> with_dead(m -> sprint(show, m), new_phi), DEAD, DEAD_PHI),
+        ("destroyed phi model: phi_text", () -> with_dead(m -> phi_text(m, :name), new_phi), DEAD, DEAD_PHI),
+        ("destroyed phi model: phi_setup", () -> with_dead(phi_setup, new_phi), DEAD, DEAD_PHI),
+        ("destroyed phi model: phi_quantity", () -> with_dead(m -> phi_quantity(m, :tau), new_phi), DEAD, DEAD_PHI),
+        ("destroyed phi model: phi_params", () -> with_dead(m -> phi_params(m, :tau), new_phi), DEAD, DEAD_PHI),
+        ("destroyed phi model: phi_eval", () -> with_dead(m -> phi_eval(m, D_MEAN, SIGMA), new_phi), DEAD, DEAD_PHI),
+        ("destroyed phi model: closure", () -> with_dead(m -> closure(m, PB_LAW_ERGUN, D_MEAN, SIGMA), new_phi), DEAD, DEAD_PHI),
+        ("destroyed phi model: closure_cells", () -> with_dead(m -> closure_cells(m, PB_LAW_ERGUN, [D_MEAN], [SIGMA]), new_phi), DEAD, DEAD_PHI),
+        ("destroyed phi model: set_text!", () -> with_dead(m -> set_text!(m, :name, "x"), new_phi), DEAD, DEAD_PHI),
+        ("destroyed phi model: set_setup!", () -> with_dead(m -> set_setup!(m, :seeds, 3), new_phi), DEAD, DEAD_PHI),
+        ("destroyed phi model: add_fit!", () -> with_dead(m -> add_fit!(m, :porosity, good_fit; x_unit = 1e-3), new_phi), DEAD, DEAD_PHI),
+        ("destroyed phi model: add_function!", () -> with_dead(m -> add_function!(m, :tau, PB_MODEL_M1, [1.2, 0.01]; x_unit = 1e-3, x_min = 0, x_max = 1), new_phi), DEAD, DEAD_PHI),
+        ("destroyed phi model: write_json", () -> with_dead(m -> write_json(m, files.unused), new_phi), DEAD, DEAD_PHI),
+        ("destroyed phi model: closed again (no-op)", () -> with_dead(close, new_phi), nothing, nothing),
     ]
     g = MATRIX_GROUPS
     return vcat(tagged(g[1], psd_fit_closure), tagged(g[1], more_psd_fit_closure),
                 tagged(g[2], bed_rem), tagged(g[2], more_bed_rem), tagged(g[3], ptm),
-                tagged(g[3], more_ptm), tagged(g[4], pore), tagged(g[5], limits),
-                tagged(g[6], destroyed))
+                tagged(g[3], more_ptm), tagged(g[4], pore), tagged(g[5], phi),
+                tagged(g[6], limits), tagged(g[7], destroyed))
 end
 
 function run_bad_input_matrix()
@@ -689,6 +896,17 @@ function run_bad_input_matrix()
     pore_pressure = copy(pores(pore_result).pressure)
     closed_pore_result = permeability(pore_bed; options = (tau_nx = 1, tau_ny = 1))
     close(closed_pore_result)
+    # The Phi models: the paper's set A, a closed one, and one being built (no row may change it).
+    phi_a = builtin_phi_model("paper-A")
+    phi_a_values = phi_eval(phi_a, D_MEAN, SIGMA).values
+    closed_phi = builtin_phi_model("paper-A")
+    close(closed_phi)
+    builder = PhiModel(D_MEAN)
+    set_text!(builder, :name, "builder")
+    set_setup!(builder, :seeds, 3)
+    add_function!(builder, :S0_carman, PB_MODEL_M4, [1001, -9.6, 2]; x_unit = 1e-3, x_min = 0.0001, x_max = 1.15)
+    builder_values = phi_eval(builder, D_MEAN, SIGMA).values
+    builder_setup = phi_setup(builder)
     # Options with a value that is not the default, and the memory limit: no row may change them.
     good_rem = RemOptions(seed = 7)
     good_ptm = PtmOptions(margin = 1e-4)
@@ -696,11 +914,16 @@ function run_bad_input_matrix()
     limit = PoreBed.memory_limit()
     dir = mktempdir()
     files = (malformed = joinpath(dir, "malformed.csv"), missing = joinpath(dir, "none.csv"),
-             unused = joinpath(dir, "unused.csv"), junk = joinpath(dir, "junk.bin"), dir = dir)
+             unused = joinpath(dir, "unused.csv"), junk = joinpath(dir, "junk.bin"), dir = dir,
+             missing_model = joinpath(dir, "none.json"), newer_model = joinpath(dir, "newer.json"),
+             no_setup_model = joinpath(dir, "no_setup.json"))
     write(files.malformed, "x,y,z,r\n0,0,0,1\n0,0,oops,1\n")
     write(files.junk, UInt8.(repeat(0:255, 4)))   # binary, not a bed
+    write(files.newer_model, replace(HAND_WRITTEN_MODEL, "\"format_version\": 1" => "\"format_version\": 2"))
+    write(files.no_setup_model, "{\"format\": \"porebed-phi-model\", \"format_version\": 1}")
     cases = bad_input_cases(good, closed, good_fit, closed_fit, good_bed, closed_bed, ptm_bed,
-                            ptm_result, closed_result, pore_bed, pore_result, closed_pore_result, files)
+                            ptm_result, closed_result, pore_bed, pore_result, closed_pore_result,
+                            phi_a, closed_phi, builder, files)
     crashes = 0
     per_group = Dict{String,Int}()
     set_log_callback(record_log; min_level = PB_LOG_ERROR)
@@ -753,12 +976,17 @@ function run_bad_input_matrix()
                 # And the options, and the memory limit (a row that lowers it restores it).
                 @test good_rem["seed"] == 7 && good_ptm["margin"] == 1e-4 && good_pore["tau_nx"] == 3
                 @test PoreBed.memory_limit() == limit
+                # And the Phi models: the built-in, and the one being built, unchanged.
+                @test isequal(phi_eval(phi_a, D_MEAN, SIGMA).values, phi_a_values)
+                @test isequal(phi_eval(builder, D_MEAN, SIGMA).values, builder_values)
+                @test isequal(phi_setup(builder), builder_setup) && phi_text(builder, :name) == "builder"
+                @test info(builder).n_quantities == 1 && !isopen(closed_phi)
             end
         end
     finally
         set_log_callback(nothing)
         PoreBed.set_memory_limit(0)
-        foreach(close, (good_rem, good_ptm, good_pore))
+        foreach(close, (good_rem, good_ptm, good_pore, phi_a, builder))
         rm(dir; recursive = true, force = true)
     end
     groups = join(["$(get(per_group, group, 0)) $(group)" for group in MATRIX_GROUPS], ", ")
@@ -2027,6 +2255,340 @@ end
     @test bed.readers == 0 && centers(bed) == pore_lattice_centers()
     close(bed)
     @test !isopen(bed)
+end
+
+@testset "Phi models: quantity and setup keys, units, length powers, built-ins" begin
+    @test phi_quantity_count() == PB_PHI_COUNT == length(PHI_QUANTITY_KEYS) == 29
+    for i in 1:phi_quantity_count()
+        @test phi_quantity_key(i) == String(PHI_QUANTITY_KEYS[i])
+        @test !isempty(phi_quantity_unit(i))
+        @test phi_quantity_unit(PHI_QUANTITY_KEYS[i]) == phi_quantity_unit(i)
+        @test phi_quantity_length_power(phi_quantity_key(i)) == phi_quantity_length_power(i)
+    end
+    @test phi_quantity_unit(:S0_carman) == "1/m" && phi_quantity_unit("K") == "m^2"
+    @test phi_quantity_unit(:porosity) == "1" && phi_quantity_unit(:Vs) == "m^3"
+    for (key, power) in ((:porosity, 0), (:Vs, 3), (:lc, 1), (:Sp, 2), (:S0_kozeny, -1), (:d32, 1),
+                         (:tau, 0), (:K, 2), (:K_core, 2), (:direct_S0_carman, -1), (:ergun_constant, 0))
+        @test phi_quantity_length_power(key) == power
+    end
+    @test PHI_QUANTITY_KEYS[14] == :K && phi_quantity_length_power(14) == 2
+    @test phi_setup_count() == PB_PHI_SETUP_COUNT == length(PHI_SETUP_KEYS) == 7
+    for i in 1:phi_setup_count()
+        @test phi_setup_key(i) == String(PHI_SETUP_KEYS[i])
+        @test phi_setup_unit(PHI_SETUP_KEYS[i]) == phi_setup_unit(i)
+    end
+    @test phi_setup_unit(:d_mean) == "m" && phi_setup_unit(1) == "m" && phi_setup_unit("seeds") == "1"
+    @test phi_builtin_count() == 2
+    @test phi_builtins() == ["paper-A", "paper-B"]
+    @test phi_builtin_name(1) == "paper-A" && phi_builtin_name(2) == "paper-B"
+    # The new closure laws and flags come from the generated constants.
+    @test (PB_LAW_NETWORK_ERGUN, PB_LAW_NETWORK_MACDONALD_SMOOTH, PB_LAW_NETWORK_MACDONALD_ROUGH) == (5, 6, 7)
+    @test PB_PHI_EXTRAPOLATE == 1 && PB_PHI_VALUE_INVALID == 8
+end
+
+@testset "Phi model paper-A: the paper's Eqs. 11, 19 and 20 at d_mean = 6.072 mm" begin
+    a = builtin_phi_model("paper-A")
+    @test sprint(show, a) == "PoreBed.PhiModel(\"paper-A\", 17 quantities, from builtin:paper-A)"
+    i = info(a)
+    @test i.format_version == 1 && i.n_quantities == 17
+    @test i.x_min ≈ 0.0001e-3 / D_MEAN rtol=1e-12
+    @test i.x_max ≈ 1.15e-3 / D_MEAN rtol=1e-12
+    @test phi_text(a, :name) == "paper-A" == phi_text(a, PB_PHI_FIELD_NAME)
+    @test phi_text(a, :origin) == "builtin:paper-A"
+    @test phi_text(a, "set") == "A" && phi_text(a, :container) == "walls"
+    @test phi_text(a, :source_sha256) == "" && phi_text(a, :pore_walls) == ""
+    @test startswith(phi_text(a, :producer), "porebed ")
+    @test occursin("Sobieski", phi_text(a, PB_PHI_FIELD_SOURCE))
+    s = phi_setup(a)
+    @test keys(s) == PHI_SETUP_KEYS
+    @test s.d_mean == D_MEAN && s.porosity == 0.413 && s.n_particles == 10_000 && s.n_fractions == 101
+    @test s.expansion_factor == 1e-4 && s.seeds == 3 && s.beds == 75
+    for s_mm in SIGMAS_MM
+        e = phi_eval(a, D_MEAN, s_mm * 1e-3)
+        @test keys(e.values) == keys(e.sd) == keys(e.flags) == PHI_QUANTITY_KEYS
+        @test e.values.porosity ≈ eq11(s_mm) rtol=1e-12
+        @test e.values.S0_carman ≈ eq19(s_mm) rtol=1e-12
+        @test e.values.tau ≈ eq20(s_mm) rtol=1e-12
+        # Published functions have no covariance; paper-A has no pore-network K.
+        @test e.flags.porosity == PB_PHI_VALUE_NO_UNCERTAINTY && isnan(e.sd.porosity)
+        @test isnan(e.values.K) && e.flags.K == PB_PHI_VALUE_ABSENT
+    end
+    # Geometric similarity: at another d_mean the same sigma/d_mean gives the same porosity and tau,
+    # S0 scaled by 1/s.
+    e = phi_eval(a, 2 * D_MEAN, 2 * 0.6e-3)
+    @test e.values.porosity ≈ eq11(0.6) rtol=1e-12
+    @test e.values.tau ≈ eq20(0.6) rtol=1e-12
+    @test e.values.S0_carman ≈ eq19(0.6) / 2 rtol=1e-12
+    # The functions as Table 2 models in x = sigma/d_mean: Eq. 20's p3 times d_mean in mm.
+    q = phi_quantity(a, :tau)
+    @test q.present && q.model == PB_MODEL_M4 && q.n_params == 3 && q.n_points == 0
+    @test isapprox(q.x_min, 0.0001e-3 / D_MEAN; rtol=1e-12) && isapprox(q.x_max, 1.15e-3 / D_MEAN; rtol=1e-12)
+    @test phi_quantity(a, 11) == q && phi_quantity(a, "tau") == q
+    p = phi_params(a, :tau)
+    @test p.model == PB_MODEL_M4
+    @test p.params ≈ [1.208, 0.006, 1.54 * D_MEAN * 1e3] rtol=1e-10
+    @test size(p.covariance) == (3, 3) && all(isnan, p.covariance)
+    @test model_eval(p.model, p.params, [0.6e-3 / D_MEAN])[1] ≈ eq20(0.6) rtol=1e-12
+    k = phi_quantity(a, :K)
+    @test !k.present && k.model == 0 && k.n_params == 0 && k.n_points == 0 && isnan(k.x_min)
+    # The closures are the laws at the equations' porosity, S0 (d32 = 6/S0) and tau.
+    for s_mm in (0.1, 0.6, 1.15), law in (PB_LAW_ERGUN, PB_LAW_MACDONALD_SMOOTH, PB_LAW_MACDONALD_ROUGH,
+                                          PB_LAW_KOZENY_CARMAN, PB_LAW_KOZENY_CARMAN_PAPER)
+        c = closure(a, law, D_MEAN, s_mm * 1e-3)
+        @test keys(c) == (CLOSURE_KEYS..., :extrapolated)
+        ref = closure_coefficients(law, eq11(s_mm), 6 / eq19(s_mm); tau = eq20(s_mm))
+        @test c.A ≈ ref.A rtol=1e-12
+        @test c.B ≈ ref.B rtol=1e-12
+        @test c.d == c.A && c.f == 2 * c.B && isapprox(c.K, 1 / c.A; rtol=1e-15)
+        @test c.porosity ≈ eq11(s_mm) rtol=1e-14
+        @test isapprox(c.d32, 6 / eq19(s_mm); rtol=1e-12) && isapprox(c.S0_carman, eq19(s_mm); rtol=1e-12)
+        @test law == PB_LAW_KOZENY_CARMAN_PAPER ? isapprox(c.tau, eq20(s_mm); rtol=1e-12) : c.tau == 1
+        @test c.pressure_gradient ≈ pressure_gradient(c.A, c.B, 1e-3, 998.2, 0.01) rtol=1e-12
+        @test !c.extrapolated
+    end
+    w = closure(a, PB_LAW_ERGUN, D_MEAN, 0.6e-3; mu = 2e-3, rho = 1000, velocity = -0.05)
+    @test w.pressure_gradient ≈ pressure_gradient(w.A, w.B, 2e-3, 1000, -0.05) rtol=1e-14
+    @test w.reynolds ≈ 1000 * 0.05 * w.d32 / (2e-3 * (1 - w.porosity)) rtol=1e-12
+    # The network laws need K, which the paper did not publish.
+    err = thrown(() -> closure(a, PB_LAW_NETWORK_ERGUN, D_MEAN, 0.6e-3))
+    @test err isa PoreBedError && err.status == PB_ERR_UNSUPPORTED && occursin("no function for K", err.message)
+
+    # The range policy: outside sigma = 0.0001 .. 1.15 mm (at this d_mean) refused or flagged.
+    err = thrown(() -> phi_eval(a, D_MEAN, 1.5e-3))
+    @test err isa PoreBedError && err.status == PB_ERR_OUT_OF_RANGE
+    @test occursin("PB_PHI_EXTRAPOLATE", err.message) && occursin("0.00115", err.message)
+    e = phi_eval(a, D_MEAN, 1.5e-3; extrapolate = true)
+    @test e.flags.porosity == PB_PHI_VALUE_EXTRAPOLATED | PB_PHI_VALUE_NO_UNCERTAINTY
+    @test e.values.porosity ≈ eq11(1.5) rtol=1e-12
+    @test phi_eval(a, 2 * D_MEAN, 1.5e-3).flags.porosity == PB_PHI_VALUE_NO_UNCERTAINTY
+    @test phi_eval(a, D_MEAN, 1.15e-3).values.tau ≈ eq20(1.15) rtol=1e-12    # both ends are inside
+    @test phi_eval(a, D_MEAN, 0.0001e-3).values.tau ≈ eq20(0.0001) rtol=1e-12
+    @test thrown(() -> closure(a, PB_LAW_ERGUN, D_MEAN, 2e-3)).status == PB_ERR_OUT_OF_RANGE
+    c = closure(a, PB_LAW_ERGUN, D_MEAN, 2e-3; extrapolate = true)
+    @test c.extrapolated && isapprox(c.porosity, eq11(2.0); rtol=1e-12)
+
+    close(a)
+    close(a)
+    @test !isopen(a)
+    @test sprint(show, a) == "PoreBed.PhiModel(closed)"
+    err = thrown(() -> phi_eval(a, D_MEAN, SIGMA))
+    @test err isa PoreBedError && err.name == "PB_ERR_NULL_POINTER" && occursin("model", err.message)
+end
+
+@testset "Phi model paper-B: tau of Eq. 20, no porosity, so its closures are unsupported" begin
+    b = builtin_phi_model("paper-B")
+    @test phi_text(b, :set) == "B" && phi_text(b, :origin) == "builtin:paper-B"
+    @test phi_setup(b).expansion_factor == 1e-3
+    e = phi_eval(b, D_MEAN, 0.6e-3)
+    @test isnan(e.values.porosity) && e.flags.porosity == PB_PHI_VALUE_ABSENT
+    @test e.values.tau ≈ eq20(0.6) rtol=1e-12
+    @test e.flags.tau == PB_PHI_VALUE_NO_UNCERTAINTY && isnan(e.sd.tau)
+    for law in (PB_LAW_ERGUN, PB_LAW_MACDONALD_SMOOTH, PB_LAW_MACDONALD_ROUGH, PB_LAW_KOZENY_CARMAN,
+                PB_LAW_KOZENY_CARMAN_PAPER, PB_LAW_NETWORK_ERGUN)
+        err = thrown(() -> closure(b, law, D_MEAN, 0.6e-3))
+        @test err isa PoreBedError && err.status == PB_ERR_UNSUPPORTED && err.name == "PB_ERR_UNSUPPORTED"
+        @test occursin("porosity", err.message)
+    end
+    err = thrown(() -> closure_cells(b, PB_LAW_ERGUN, [D_MEAN], [0.6e-3]))
+    @test err isa PoreBedError && err.status == PB_ERR_UNSUPPORTED && occursin("porosity", err.message)
+    close(b)
+end
+
+@testset "Phi model from fits: written, read back, equal to the fits" begin
+    f_phi = fit_models(SIGMAS_MM, noisy(porosity_like, 2e-3, 1.7))
+    f_s0 = fit_models(SIGMAS_MM, noisy(s0_like, 2e-4, 2.3); model_mask = 1 << (PB_MODEL_M4 - 1))
+    f_k = fit_models(SIGMAS_MM, noisy(k_like, 1e-2, 3.1))
+    # pb_fit_covariance: symmetric, its diagonal the squared standard errors.
+    fc = model_covariance(f_s0, PB_MODEL_M4)
+    @test size(fc) == (3, 3) && all(isfinite, fc)
+    @test fc ≈ permutedims(fc) rtol=1e-12
+    @test [sqrt(fc[i, i]) for i in 1:3] ≈ model_stderrs(f_s0, PB_MODEL_M4) rtol=1e-12
+    @test model_covariance(f_s0) == fc          # PB_MODEL_BEST is M4, the only one fitted
+
+    m = PhiModel(D_MEAN)
+    i = info(m)
+    @test i.n_quantities == 0 && isnan(i.x_min) && isnan(i.x_max)
+    @test phi_text(m, :origin) == "created" && phi_text(m, :name) == ""
+    @test phi_text(m, :producer) == "porebed " * PoreBed.version_string()
+    @test phi_setup(m).d_mean == D_MEAN && isnan(phi_setup(m).seeds)
+    @test add_fit!(m, :porosity, f_phi; x_unit = 1e-3) === m
+    add_fit!(m, "S0_carman", f_s0; fit_model = PB_MODEL_M4, x_unit = 1e-3)
+    add_fit!(m, findfirst(==(:K), PHI_QUANTITY_KEYS), f_k; x_unit = 1e-3)
+    @test set_text!(m, :name, "synthetic") === m
+    set_text!(m, PB_PHI_FIELD_SOURCE_SHA256, "a"^64)
+    set_text!(m, :description, "three fits of study-like data")
+    @test set_setup!(m, :n_particles, 10_000) === m
+    set_setup!(m, 7, 75)                          # :beds, by its index
+    set_setup!(m, :porosity, 0.413)
+    set_setup!(m, :porosity, NaN)                 # NaN clears it
+    dir = mktempdir()
+    try
+        path = joinpath(dir, "model.json")
+        @test write_json(m, path) == path
+        @test isfile(path) && occursin("porebed-phi-model", read(path, String))
+        r = load_phi_model(path)
+        @test phi_text(r, :origin) == path
+        @test phi_text(r, :name) == "synthetic" && phi_text(r, :source_sha256) == "a"^64
+        @test phi_text(r, :description) == "three fits of study-like data"
+        @test phi_text(r, :producer) == "porebed " * PoreBed.version_string()
+        s = phi_setup(r)
+        @test s.d_mean == D_MEAN && s.n_particles == 10_000 && s.beds == 75 && isnan(s.porosity)
+        i = info(r)
+        @test i.format_version == 1 && i.n_quantities == 3
+        @test i.x_min ≈ 0.0001e-3 / D_MEAN rtol=1e-12
+        @test i.x_max ≈ 1.15e-3 / D_MEAN rtol=1e-12
+        for s_mm in SIGMAS_MM
+            e = phi_eval(r, D_MEAN, s_mm * 1e-3)
+            @test e.values.porosity ≈ fit_eval(f_phi, s_mm) rtol=1e-12
+            @test e.values.S0_carman ≈ fit_eval(f_s0, s_mm; model = PB_MODEL_M4) rtol=1e-12
+            @test e.values.K ≈ fit_eval(f_k, s_mm) rtol=1e-12
+            @test isnan(e.values.tau) && e.flags.tau == PB_PHI_VALUE_ABSENT
+            # The fits' covariances give each value an uncertainty.
+            @test e.flags.porosity == 0 && e.flags.S0_carman == 0
+            @test e.sd.porosity > 0 && e.sd.S0_carman > 0
+            # The file reads back bit for bit.
+            @test isequal(e, phi_eval(m, D_MEAN, s_mm * 1e-3))
+        end
+        # The printed parameters in x = sigma/d_mean are the fit's (x in mm) rescaled: y = S0 d_mean,
+        # and M4's p3 times d_mean in mm.
+        q = phi_quantity(r, :S0_carman)
+        @test q.present && q.model == PB_MODEL_M4 && q.n_params == 3 && q.n_points == 25
+        p = phi_params(r, :S0_carman)
+        @test p.model == PB_MODEL_M4
+        scale = [D_MEAN, D_MEAN, D_MEAN * 1e3]
+        @test p.params ≈ model_params(f_s0, PB_MODEL_M4) .* scale rtol=1e-10
+        @test all(isapprox.(p.covariance, [fc[i, j] * scale[i] * scale[j] for i in 1:3, j in 1:3]; rtol = 1e-8))
+        @test phi_params(r, :porosity).params ≈ phi_params(m, :porosity).params rtol=1e-15
+        # Geometric similarity: the same beds made of 2 mm spheres.
+        g = 2e-3 / D_MEAN
+        for s_mm in (0.1, 0.5, 1.0)
+            ref = phi_eval(r, D_MEAN, s_mm * 1e-3)
+            v = phi_eval(r, D_MEAN * g, s_mm * 1e-3 * g)
+            @test v.values.porosity ≈ ref.values.porosity rtol=1e-13
+            @test v.values.S0_carman * g ≈ ref.values.S0_carman rtol=1e-13
+            @test v.values.K / g^2 ≈ ref.values.K rtol=1e-13
+            @test v.sd.K / g^2 ≈ ref.sd.K rtol=1e-12
+        end
+        # Replacing a function: the last one given counts.
+        add_fit!(m, :porosity, f_phi; fit_model = PB_MODEL_M1, x_unit = 1e-3)
+        @test phi_quantity(m, :porosity).model == PB_MODEL_M1
+        @test phi_eval(m, D_MEAN, 0.6e-3).values.porosity ≈ fit_eval(f_phi, 0.6; model = PB_MODEL_M1) rtol=1e-12
+        close(r)
+    finally
+        rm(dir; recursive = true, force = true)
+    end
+    foreach(close, (m, f_phi, f_s0, f_k))
+end
+
+@testset "Phi model from printed functions: add_function!, covariance and the network laws" begin
+    h = hand_built_model()
+    a = builtin_phi_model("paper-A")
+    @test info(h).n_quantities == 4
+    # The paper's functions given by hand are the built-in ones, bit for bit.
+    for s_mm in (0.0001, 0.1, 0.6, 1.15), law in (PB_LAW_ERGUN, PB_LAW_MACDONALD_ROUGH, PB_LAW_KOZENY_CARMAN,
+                                                  PB_LAW_KOZENY_CARMAN_PAPER)
+        @test isequal(closure(h, law, D_MEAN, s_mm * 1e-3), closure(a, law, D_MEAN, s_mm * 1e-3))
+    end
+    # K: y = K/d_mean^2 of x = sigma/d_mean, so p1 / d_mean^2 and p2 d_mean[mm] / d_mean^2.
+    q = phi_quantity(h, :K)
+    @test q.present && q.model == PB_MODEL_M1 && q.n_params == 2 && q.n_points == 25
+    p = phi_params(h, :K)
+    scale = [1 / D_MEAN^2, D_MEAN * 1e3 / D_MEAN^2]
+    @test p.params ≈ K_PARAMS .* scale rtol=1e-12
+    @test all(isapprox.(p.covariance, [K_COVARIANCE[i, j] * scale[i] * scale[j] for i in 1:2, j in 1:2]; rtol = 1e-10))
+    e = phi_eval(h, D_MEAN, 0.6e-3)
+    @test e.values.K ≈ K_PARAMS[1] + 0.6 * K_PARAMS[2] rtol=1e-12
+    @test e.flags.K == 0
+    # The delta method of a line: sd^2 = C11 + 2 s C12 + s^2 C22 (s in mm).
+    @test e.sd.K ≈ sqrt(K_COVARIANCE[1, 1] + 2 * 0.6 * K_COVARIANCE[1, 2] + 0.36 * K_COVARIANCE[2, 2]) rtol=1e-10
+    @test e.flags.porosity == PB_PHI_VALUE_NO_UNCERTAINTY
+    # The network laws: A = 1/K of the model, B of the named inertial law at its porosity and d32.
+    for (law, inertial) in ((PB_LAW_NETWORK_ERGUN, PB_LAW_ERGUN), (PB_LAW_NETWORK_MACDONALD_SMOOTH, PB_LAW_MACDONALD_SMOOTH),
+                            (PB_LAW_NETWORK_MACDONALD_ROUGH, PB_LAW_MACDONALD_ROUGH))
+        c = closure(h, law, D_MEAN, 0.6e-3)
+        @test c.K ≈ e.values.K rtol=1e-14
+        @test c.A ≈ 1 / e.values.K rtol=1e-14
+        @test c.B ≈ closure_coefficients(inertial, eq11(0.6), 6 / eq19(0.6)).B rtol=1e-12
+        @test c.tau == 1
+    end
+    # The hand-written file: evaluated, and the unknown quantity skipped with a warning.
+    dir = mktempdir()
+    try
+        path = joinpath(dir, "hand.json")
+        write(path, HAND_WRITTEN_MODEL)
+        empty!(LOGGED)
+        set_log_callback(record_log; min_level = PB_LOG_WARNING)
+        w = try
+            load_phi_model(path)
+        finally
+            set_log_callback(nothing)
+        end
+        @test any(entry -> entry[1] == PB_LOG_WARNING && occursin("future_quantity", entry[2]), LOGGED)
+        @test info(w).n_quantities == 2 && phi_text(w, :name) == "hand" && phi_setup(w).d_mean == 0.002
+        e = phi_eval(w, 0.002, 0.1 * 0.002)
+        @test e.values.porosity ≈ 0.41 - 0.001 + 0.0002 rtol=1e-14
+        @test e.values.S0_carman ≈ (6.1 - 0.07 * exp(0.96)) / 0.002 rtol=1e-12
+        @test e.flags.porosity == 0 && e.flags.S0_carman == PB_PHI_VALUE_NO_UNCERTAINTY
+        @test phi_params(w, :porosity).params ≈ [0.41, -0.01, 0.02] rtol=1e-14
+        @test phi_params(w, :porosity).covariance ≈ [1e-6 0 0; 0 1e-6 0; 0 0 1e-6] rtol=1e-12
+        close(w)
+    finally
+        rm(dir; recursive = true, force = true)
+    end
+    # A failed builder call leaves the model as it was.
+    before = phi_eval(h, D_MEAN, 0.6e-3)
+    @test thrown(() -> add_function!(h, :tau, PB_MODEL_M4, [1.2, 0.006, 0.0]; PAPER_RANGE...)) isa PoreBedError
+    @test thrown(() -> set_text!(h, :source_sha256, "abc")) isa PoreBedError
+    @test isequal(phi_eval(h, D_MEAN, 0.6e-3), before)
+    foreach(close, (h, a))
+end
+
+@testset "Phi model closure_cells: the single-cell closure, cell by cell" begin
+    m = hand_built_model()
+    n = 1000
+    d = [1e-3 + 9e-3 * (i - 1) / n for i in 1:n]                                  # 1 .. 10 mm
+    s = [d[i] * (0.0001e-3 + (1.15e-3 - 0.0001e-3) * ((i - 1) % 97) / 96) / D_MEAN for i in 1:n]
+    for law in (PB_LAW_ERGUN, PB_LAW_KOZENY_CARMAN, PB_LAW_KOZENY_CARMAN_PAPER, PB_LAW_NETWORK_ERGUN,
+                PB_LAW_NETWORK_MACDONALD_ROUGH)
+        cells = closure_cells(m, law, d, s)
+        @test keys(cells) == (:d, :f, :porosity, :flags)
+        @test length(cells.d) == length(cells.f) == length(cells.porosity) == length(cells.flags) == n
+        @test cells.flags isa Vector{Int32} && all(==(0), cells.flags)
+        for i in 1:37:n
+            c = closure(m, law, d[i], s[i])
+            @test cells.d[i] == c.d && cells.f[i] == c.f && cells.porosity[i] == c.porosity
+        end
+    end
+    # Any AbstractVector in; the same bits from tasks on other threads, each on its own cells.
+    serial = closure_cells(m, PB_LAW_ERGUN, d, s)
+    @test closure_cells(m, PB_LAW_ERGUN, view(d, :), view(s, :)) == serial
+    chunks = [((k - 1) * 125 + 1):(k * 125) for k in 1:8]
+    parts = fetch.([Threads.@spawn closure_cells(m, PB_LAW_ERGUN, d[r], s[r]) for r in chunks])
+    @test vcat((p.d for p in parts)...) == serial.d
+    @test vcat((p.f for p in parts)...) == serial.f
+    @test vcat((p.porosity for p in parts)...) == serial.porosity
+    @test closure_cells(m, PB_LAW_ERGUN, Float64[], Float64[]) ==
+          (d = Float64[], f = Float64[], porosity = Float64[], flags = Int32[])
+
+    # Bad cells: named from 0, nothing returned; extrapolated cells where the law is undefined are
+    # NaN and flagged, returned with keep_invalid = true.
+    a = builtin_phi_model("paper-A")
+    dd = fill(D_MEAN, 3)
+    err = thrown(() -> closure_cells(a, PB_LAW_ERGUN, dd, [0.1e-3, 3e-3, 0.2e-3]))
+    @test err isa PoreBedError && err.status == PB_ERR_OUT_OF_RANGE && occursin("cell 1", err.message)
+    ok = closure_cells(a, PB_LAW_ERGUN, dd, [0.1e-3, 2e-3, 0.2e-3]; extrapolate = true)
+    @test ok.flags == Int32[0, PB_PHI_VALUE_EXTRAPOLATED, 0]
+    @test ok.porosity[2] ≈ eq11(2.0) rtol=1e-12
+    @test ok.d[2] == closure(a, PB_LAW_ERGUN, D_MEAN, 2e-3; extrapolate = true).d
+    ss = [0.1e-3, 30e-3, 0.2e-3]
+    err = thrown(() -> closure_cells(a, PB_LAW_ERGUN, dd, ss; extrapolate = true))
+    @test err isa PoreBedError && err.status == PB_ERR_OUT_OF_RANGE && occursin("cell 1", err.message)
+    kept = closure_cells(a, PB_LAW_ERGUN, dd, ss; extrapolate = true, keep_invalid = true)
+    @test kept.flags == Int32[0, PB_PHI_VALUE_EXTRAPOLATED | PB_PHI_VALUE_INVALID, 0]
+    @test isnan(kept.d[2]) && isnan(kept.f[2]) && isnan(kept.porosity[2])
+    @test kept.d[1] == closure(a, PB_LAW_ERGUN, D_MEAN, 0.1e-3).d
+    @test kept.f[3] == closure(a, PB_LAW_ERGUN, D_MEAN, 0.2e-3).f
+    foreach(close, (m, a))
 end
 
 @testset "bad-input matrix" begin
