@@ -4628,7 +4628,7 @@ contains
   !> without covariance (uncertainties NaN, flagged `PB_PHI_VALUE_NO_UNCERTAINTY`).
   !> @param name   a name of `pb_phi_model_builtin_name()`; trailing blanks are ignored
   !> @param model  receives the model; unset on failure; release with `pb_phi_model_destroy()`
-  !> @param ierr   `PB_OK`; `PB_ERR_OUT_OF_RANGE` ("name", listing the built-in names);
+  !> @param ierr   `PB_OK`; `PB_ERR_INVALID_ARGUMENT` ("name", listing the built-in names);
   !>               `PB_ERR_INVALID_ARGUMENT` (a name containing `c_null_char`: checked here,
   !>               message "")
   subroutine pb_phi_model_builtin(name, model, ierr)
@@ -4972,8 +4972,9 @@ contains
   !>                    ("d_mean[i]", "sigma[i]" NaN/Inf): the first bad cell is named and
   !>                    nothing is written. With `PB_PHI_EXTRAPOLATE`, a cell whose extrapolated
   !>                    values leave the law's domain gets NaN and `PB_PHI_VALUE_INVALID`, and the
-  !>                    call returns `PB_ERR_OUT_OF_RANGE` naming the first such cell with the
-  !>                    other cells written (so that a solver sees which cells failed).
+  !>                    call returns `PB_ERR_NUMERICAL` naming the first such cell with the
+  !>                    other cells written (so that a solver sees which cells failed; no other
+  !>                    failure writes anything).
   !>                    Checked here without calling C (message cleared to ""):
   !>                    `PB_ERR_INVALID_ARGUMENT` (size(sigma) /= size(d_mean)) and
   !>                    `PB_ERR_BUFFER_TOO_SMALL` (an output array shorter than n)

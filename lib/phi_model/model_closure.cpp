@@ -211,9 +211,9 @@ void closure_cells(const PhiModel& m, Law law, std::int64_t n, const double* d_m
     if (flags != nullptr) flags[i] = flag;
   }
   if (first_invalid >= 0)
-    throw Error(ErrorKind::OutOfRange, "cell " + std::to_string(first_invalid) + ": the law " + law_key(law) +
-                                           " is undefined at its extrapolated values: " + problem +
-                                           " (NaN and PB_PHI_VALUE_INVALID there; the other cells are written)");
+    throw Error(ErrorKind::NumericalFailure, "cell " + std::to_string(first_invalid) + ": the law " + law_key(law) +
+                                                 " is undefined at the model's values there: " + problem +
+                                                 " (NaN and PB_PHI_VALUE_INVALID there; the other cells are written)");
 }
 
 }  // namespace pb::phi

@@ -45,9 +45,11 @@ inline constexpr int32_t kFlagInvalid = 8;
 
 // The closure of n cells (d_mean[i], sigma[i]): d = A, f = 2B and the porosity, each output NULL
 // when not wanted. Inputs are checked first (bad values, and the range without `extrapolate`),
-// naming the first bad cell, before anything is written. A cell whose extrapolated values leave the
-// law's domain gets NaN and kFlagInvalid; the call then throws OutOfRange naming the first one,
-// after every cell was written. Same values, bit for bit, as model_closure().
+// naming the first bad cell, before anything is written. A cell whose values leave the law's domain
+// (only where extrapolated, unless the model itself is pathological) gets NaN and kFlagInvalid; the
+// call then throws NumericalFailure naming the first one, after every cell was written - a status of
+// its own, so that a caller can tell it from the refusals that write nothing. Same values, bit for
+// bit, as model_closure().
 void closure_cells(const PhiModel& m, Law law, std::int64_t n, const double* d_mean, const double* sigma,
                    bool extrapolate, double* d, double* f, double* porosity, std::int32_t* flags);
 

@@ -103,8 +103,8 @@ const std::vector<std::string>& builtin_model_names() {
 PhiModel builtin_model(const std::string& name) {
   if (name == "paper-A") return paper_model("A", 1e-4);
   if (name == "paper-B") return paper_model("B", 1e-3);
-  throw Error(ErrorKind::OutOfRange, "name = '" + name.substr(0, 64) +
-                                         "' is not a built-in model; they are paper-A and paper-B");
+  throw Error(ErrorKind::InvalidArgument, "name = \"" + name.substr(0, 64) +
+                                              "\" is not a built-in model; they are paper-A and paper-B");
 }
 
 }  // namespace pb::phi

@@ -12,7 +12,8 @@ namespace pb::phi {
 // "paper-A", "paper-B".
 const std::vector<std::string>& builtin_model_names();
 
-// The model of that name; throws OutOfRange naming the built-ins for another name.
+// The model of that name; throws InvalidArgument naming the built-ins for another name (as for
+// unknown correlation keys and PTM rule sets).
 PhiModel builtin_model(const std::string& name);
 
 }  // namespace pb::phi

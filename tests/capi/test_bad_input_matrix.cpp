@@ -1951,7 +1951,7 @@ std::vector<Case> build_table(World& w) {
         "out is NULL");
   for (const char* name : {"", "paper-C", "paper-a", "Paper-A "})
     t.add("pb_phi_model_builtin", std::string("name = \"") + name + "\"", [=] { return builtin(name); },
-          PB_ERR_OUT_OF_RANGE, "is not a built-in model|paper-A");
+          PB_ERR_INVALID_ARGUMENT, "is not a built-in model|paper-A");
   t.bad_index("pb_phi_model_builtin_name", [](int32_t i) { return pb_phi_model_builtin_name(i) == nullptr; },
               {-1, pb_phi_model_builtin_count(), kI32Max});
   t.destroy<pb_phi_model>("pb_phi_model_destroy", pb_phi_model_destroy, dead_phi_model, w.fit);
@@ -2085,7 +2085,8 @@ std::vector<Case> build_table(World& w) {
     const pb_status st = pb_phi_model_closure_cells(m, law, n, with_d ? dm.data() : nullptr, with_s ? sg.data() : nullptr,
                                                     flags, with_out ? d.data() : nullptr, with_out ? f.data() : nullptr,
                                                     with_out ? p.data() : nullptr, nullptr);
-    if (st != PB_OK && st != PB_ERR_OUT_OF_RANGE) EXPECT_TRUE(untouched(d) && untouched(f) && untouched(p));
+    // Only PB_ERR_NUMERICAL (cells where the law is undefined) writes the other cells.
+    if (st != PB_OK && st != PB_ERR_NUMERICAL) EXPECT_TRUE(untouched(d) && untouched(f) && untouched(p));
     return st;
   };
   const std::vector<double> cell_d = {phi_d, 3e-3, 1e-2}, cell_s = {0.1e-3, 0.2e-3, 1e-3};
@@ -2116,6 +2117,9 @@ std::vector<Case> build_table(World& w) {
   t.add("pb_phi_model_closure_cells", "cell 2 above the fitted range",
         [=, &w] { auto sg = cell_s; sg[2] = 5e-3; return cells(w.phi, 0, 3, cell_d, sg, 0); }, PB_ERR_OUT_OF_RANGE,
         "cell 2: |is outside the fitted range");
+  t.add("pb_phi_model_closure_cells", "cell 1 extrapolated until the porosity leaves (0, 1)",
+        [=, &w] { auto sg = cell_s; sg[1] = 30e-3; return cells(w.paper, 0, 3, cell_d, sg, PB_PHI_EXTRAPOLATE); },
+        PB_ERR_NUMERICAL, "cell 1: |porosity = |NaN and PB_PHI_VALUE_INVALID");
   t.add("pb_phi_model_closure_cells", "law = PB_LAW_NETWORK_ERGUN on paper-A (no K)",
         [=, &w] { return cells(w.paper, PB_LAW_NETWORK_ERGUN, 3, cell_d, cell_s, 0); }, PB_ERR_UNSUPPORTED, "has no function for K");
   t.add("pb_phi_model_closure_cells", "n = 0 with NULL arrays (allowed)", [&w] {

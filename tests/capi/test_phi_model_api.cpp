@@ -140,7 +140,7 @@ TEST(PhiModelApi, BuiltinsDescribeThemselvesAndPaperBHasNoPorosity) {
             PB_ERR_UNSUPPORTED);
   EXPECT_NE(std::string(pb_last_error()).find("no function for K"), std::string::npos) << pb_last_error();
   pb_phi_model* none = reinterpret_cast<pb_phi_model*>(1);
-  EXPECT_EQ(pb_phi_model_builtin("paper-C", &none), PB_ERR_OUT_OF_RANGE);
+  EXPECT_EQ(pb_phi_model_builtin("paper-C", &none), PB_ERR_INVALID_ARGUMENT);
   EXPECT_EQ(none, reinterpret_cast<pb_phi_model*>(1));  // out-pointers are written only on success
   EXPECT_NE(std::string(pb_last_error()).find("paper-A"), std::string::npos);
 }
@@ -449,7 +449,7 @@ TEST(PhiModelApi, CellsNameTheFirstBadCellAndWriteNothing) {
   s[1] = 30e-3;
   std::vector<int32_t> flags(3, -1);
   EXPECT_EQ(pb_phi_model_closure_cells(a.m, PB_LAW_ERGUN, 3, d.data(), s.data(), PB_PHI_EXTRAPOLATE, out.data(),
-                                       nullptr, nullptr, flags.data()), PB_ERR_OUT_OF_RANGE);
+                                       nullptr, nullptr, flags.data()), PB_ERR_NUMERICAL);
   EXPECT_NE(std::string(pb_last_error()).find("cell 1"), std::string::npos) << pb_last_error();
   EXPECT_TRUE(std::isnan(out[1]));
   EXPECT_EQ(flags[1], PB_PHI_VALUE_EXTRAPOLATED | PB_PHI_VALUE_INVALID);

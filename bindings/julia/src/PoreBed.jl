@@ -3342,7 +3342,7 @@ a study; `name` is a `String` (or `Symbol`) of [`phi_builtins`](@ref):
 
 Both at the paper's d_mean = 6.072 mm over its σ = 0.0001 .. 1.15 mm, without covariance (the
 paper publishes none: uncertainties are NaN and flagged `PB_PHI_VALUE_NO_UNCERTAINTY`). Another
-name throws a [`PoreBedError`](@ref) (`PB_ERR_OUT_OF_RANGE`) listing the known ones.
+name throws a [`PoreBedError`](@ref) (`PB_ERR_INVALID_ARGUMENT`) listing the known ones.
 """
 function builtin_phi_model(name::Union{AbstractString,Symbol})
     n = _cstring_arg("builtin_phi_model", "name", name)
@@ -3585,7 +3585,7 @@ A bad `d_mean[i]` or `sigma[i]`, or a cell outside a needed fitted range without
 `PB_ERR_OUT_OF_RANGE`) naming the first bad cell, **counted from 0** as in every C message
 (`cell 1` is `d_mean[2]`). A cell where the law is undefined at the model's (e.g. extrapolated)
 values — porosity outside (0, 1), S0 or K not > 0 — gets `NaN` and `PB_PHI_VALUE_INVALID`, and
-the call throws `PB_ERR_OUT_OF_RANGE` naming the first such cell; with `keep_invalid = true` it
+the call throws `PB_ERR_NUMERICAL` naming the first such cell; with `keep_invalid = true` it
 returns the cells instead (the others are computed), and the failure only reaches the log
 callback. A model without a function the law needs throws `PB_ERR_UNSUPPORTED`.
 """
@@ -3609,7 +3609,7 @@ function closure_cells(m::PhiModel, law::Integer, d_mean::AbstractVector, sigma:
         # At once, before anything can yield: the message of this thread's failed call.
         message = last_error()
         # Cells where the law is undefined: every cell written, the invalid ones NaN and flagged.
-        written = status == PB_ERR_OUT_OF_RANGE && n > 0 && all(>=(0), cell_flags) &&
+        written = status == PB_ERR_NUMERICAL && n > 0 && all(>=(0), cell_flags) &&
                   any(fl -> (fl & PB_PHI_VALUE_INVALID) != 0, cell_flags)
         if !(keep_invalid && written)
             isempty(message) && (message = status_string(status))

@@ -450,7 +450,7 @@ class PhiModel(OwnedHandle):
         NaN, a d_mean <= 0 or sigma < 0, or a cell outside the fitted range without
         extrapolate), and PB_ERR_INVALID_ARGUMENT for shapes that do not broadcast. With
         extrapolate, a cell whose extrapolated values leave the law's domain gets NaN and
-        PHI_VALUE_INVALID, and Error(PB_ERR_OUT_OF_RANGE) names the first such cell; its
+        PHI_VALUE_INVALID, and Error(PB_ERR_NUMERICAL) names the first such cell; its
         ``report`` is then the CellClosures with every other cell computed.
         The GIL is released for the C call, so threads may evaluate their cells in parallel.
         """
@@ -477,7 +477,7 @@ class PhiModel(OwnedHandle):
             message = capi.pb_last_error() + self._closed_note(handle)
         shaped = CellClosures(*(a.reshape(shape) for a in out))
         if status != capi.PB_OK:
-            partial = (status == capi.PB_ERR_OUT_OF_RANGE and extrapolate
+            partial = (status == capi.PB_ERR_NUMERICAL
                        and bool(_np.any(out.flags & capi.PB_PHI_VALUE_INVALID)))
             raise Error(status, message, report=shaped if partial else None)
         return shaped

@@ -1400,7 +1400,7 @@ PB_API pb_status pb_phi_model_load(const char* path, pb_phi_model** out);
  * need one refuse paper-B with ::PB_ERR_UNSUPPORTED).
  * Both at the paper's d_mean = 6.072 mm over its sigma = 0.0001 .. 1.15 mm, without covariance
  * (the paper publishes none: uncertainties are NaN and flagged ::PB_PHI_VALUE_NO_UNCERTAINTY).
- * @param name  a name of pb_phi_model_builtin_name()
+ * @param name  a name of pb_phi_model_builtin_name(); another is ::PB_ERR_INVALID_ARGUMENT
  */
 PB_API pb_status pb_phi_model_builtin(const char* name, pb_phi_model** out);
 
@@ -1417,7 +1417,9 @@ PB_API void pb_phi_model_destroy(pb_phi_model* model);
  * @param format_version  the file format version it was read from (or the one it would be written in)
  * @param n_quantities    number of quantities it holds
  * @param x_min, x_max    range of sigma/d_mean common to all its functions (the intersection of
- *                        their fitted ranges; NaN for a model without functions)
+ *                        their fitted ranges; NaN for a model without functions; x_min > x_max
+ *                        when two functions' ranges do not overlap, and then every
+ *                        pb_phi_model_eval() needs ::PB_PHI_EXTRAPOLATE)
  */
 PB_API pb_status pb_phi_model_info(const pb_phi_model* model, int32_t* format_version,
                                    int32_t* n_quantities, double* x_min, double* x_max);
@@ -1487,7 +1489,8 @@ PB_API pb_status pb_phi_model_eval(const pb_phi_model* model, double d_mean, dou
  *                  evaluated outside its range (with ::PB_PHI_EXTRAPOLATE), else 0
  * @return ::PB_ERR_OUT_OF_RANGE when sigma/d_mean is outside a needed range (without
  *         ::PB_PHI_EXTRAPOLATE), or when the model's values leave the law's domain there (porosity
- *         outside (0, 1), S0 or K not > 0, tau < 1)
+ *         outside (0, 1), S0 or K not > 0, tau < 1); ::PB_ERR_NUMERICAL when the coefficients
+ *         overflow a double
  */
 PB_API pb_status pb_phi_model_closure(const pb_phi_model* model, int32_t law, double d_mean, double sigma,
                                       int32_t flags, double mu, double rho, double velocity,
@@ -1508,10 +1511,13 @@ PB_API pb_status pb_phi_model_closure(const pb_phi_model* model, int32_t law, do
  *                   ::PB_PHI_VALUE_INVALID)
  * @return ::PB_ERR_INVALID_ARGUMENT / ::PB_ERR_OUT_OF_RANGE naming the first bad cell (a bad
  *         d_mean or sigma, or outside the fitted range without ::PB_PHI_EXTRAPOLATE), nothing
- *         written. With ::PB_PHI_EXTRAPOLATE a cell whose extrapolated values leave the law's
- *         domain gets NaN and ::PB_PHI_VALUE_INVALID; the call then returns ::PB_ERR_OUT_OF_RANGE
- *         naming the first such cell, with the other cells written (the one exception to "written
- *         only on success", so that a solver sees which cells failed).
+ *         written; ::PB_ERR_UNSUPPORTED when the model lacks a function the law needs.
+ *         ::PB_ERR_NUMERICAL when the model's values leave the law's domain at some cells
+ *         (porosity outside (0, 1), S0 or K not > 0, tau < 1, coefficients overflowing - with
+ *         ::PB_PHI_EXTRAPOLATE, or from a pathological model): those cells get NaN and
+ *         ::PB_PHI_VALUE_INVALID, the message names the first, and every other cell is written
+ *         (the one exception to "written only on success", so that a solver sees which cells
+ *         failed; no other failure of this call writes anything).
  */
 PB_API pb_status pb_phi_model_closure_cells(const pb_phi_model* model, int32_t law, int64_t n,
                                             const double* d_mean, const double* sigma, int32_t flags,
@@ -1535,8 +1541,8 @@ PB_API pb_status pb_phi_model_set_text(pb_phi_model* model, int32_t field, const
 
 /**
  * Set one setup value (builder; @p index a ::pb_phi_setup_value other than ::PB_PHI_SETUP_D_MEAN,
- * which pb_phi_model_create() fixed). NaN clears it; otherwise porosity in (0, 1), the expansion
- * factor in (0, 1), the counts whole numbers >= 1.
+ * which pb_phi_model_create() fixed). NaN clears it (unknown); +-Inf is ::PB_ERR_INVALID_ARGUMENT;
+ * otherwise porosity in (0, 1), the expansion factor in (0, 1), the counts whole numbers 1..1e15.
  */
 PB_API pb_status pb_phi_model_set_setup(pb_phi_model* model, int32_t index, double value);
 
@@ -1546,7 +1552,8 @@ PB_API pb_status pb_phi_model_set_setup(pb_phi_model* model, int32_t index, doub
  * and covariance - so the model gives pb_fit_eval()'s values. The fit's x must be sigma in units
  * of @p x_unit metres (1e-3 when x is sigma in mm) and its y the quantity in SI units at the
  * model's d_mean. The fitted range is that of the fit's x.
- * @return ::PB_ERR_OUT_OF_RANGE for a model that was not fitted or is degenerate
+ * @return ::PB_ERR_OUT_OF_RANGE for a model that was not fitted or is degenerate, or x_unit not
+ *         > 0; ::PB_ERR_NOT_CONVERGED for ::PB_MODEL_BEST when no model of the fit converged
  */
 PB_API pb_status pb_phi_model_add_fit(pb_phi_model* model, int32_t quantity, const pb_fit* fit,
                                       int32_t fit_model, double x_unit);
@@ -1556,7 +1563,8 @@ PB_API pb_status pb_phi_model_add_fit(pb_phi_model* model, int32_t quantity, con
  * function: y = f(x; params) with x = sigma / x_unit (so sigma in mm for x_unit = 1e-3) and y the
  * quantity in SI units at the model's d_mean.
  * @param fit_model   1..6;  @param n_params  pb_model_param_count(fit_model)
- * @param params      n_params finite values (M4/M5: a line, p3 = 0, is not accepted)
+ * @param params      n_params finite values (M4/M5 with p3 = 0, a constant, is refused: give it
+ *                    as M1 with p2 = 0)
  * @param covariance  NULL (unknown), or n_params^2 values, row-major, symmetric positive definite
  * @param x_min, x_max  the range of x it holds on, x_min <= x_max, x_min > 0 for M5/M6
  * @param n_points    number of points it was fitted to, 0 when not known

@@ -3712,9 +3712,9 @@ contains
 
     ! --- built-in models
     call pb_phi_model_builtin('paper-C', badphi, ierr)
-    call expect_failure('Phi model: built-in paper-C', bi, PB_ERR_OUT_OF_RANGE, 'paper-A')
+    call expect_failure('Phi model: built-in paper-C', bi, PB_ERR_INVALID_ARGUMENT, 'paper-A')
     call pb_phi_model_builtin('', badphi, ierr)
-    call expect_failure('Phi model: built-in ""', bi, PB_ERR_OUT_OF_RANGE, 'name')
+    call expect_failure('Phi model: built-in ""', bi, PB_ERR_INVALID_ARGUMENT, 'name')
     call pb_phi_model_builtin('paper' // achar(0) // '-A', badphi, ierr)
     call expect_refusal('Phi model: NUL in the built-in name', PB_ERR_INVALID_ARGUMENT)
     call expect_value("pb_phi_model_builtin_name(0) = ''", pb_phi_model_builtin_name(0) == '')
@@ -3906,7 +3906,7 @@ contains
     call pb_phi_model_closure_cells(goodphi, PB_LAW_ERGUN, dm, sg, PB_PHI_EXTRAPOLATE, out, &
                                     porosity=out2, cell_flags=cflags, ierr=ierr)
     call expect_failure('Phi model: cell 1 extrapolated outside the law', cc, &
-                        PB_ERR_OUT_OF_RANGE, 'cell 1')
+                        PB_ERR_NUMERICAL, 'cell 1')
     if (.not. probing) then
       call check(ieee_is_nan(out(2)) .and. cflags(2) == ior(PB_PHI_VALUE_EXTRAPOLATED, &
                                                               PB_PHI_VALUE_INVALID), &

@@ -522,8 +522,8 @@ function bad_input_cases(good::Distribution, closed::Distribution, good_fit::Fit
         ("phi: load a newer format_version", () -> load_phi_model(files.newer_model), "PB_ERR_UNSUPPORTED", "is newer"),
         ("phi: load an empty path", () -> load_phi_model(""), IO_, "cannot open"),
         ("phi: load a path with a NUL", () -> load_phi_model("model\0.json"), INV, "path"),
-        ("phi: builtin \"paper-C\"", () -> builtin_phi_model("paper-C"), OOR, "paper-A and paper-B"),
-        ("phi: builtin empty name", () -> builtin_phi_model(""), OOR, "not a built-in model"),
+        ("phi: builtin \"paper-C\"", () -> builtin_phi_model("paper-C"), INV, "paper-A and paper-B"),
+        ("phi: builtin empty name", () -> builtin_phi_model(""), INV, "not a built-in model"),
         ("phi: builtin name with a NUL", () -> builtin_phi_model("paper-A\0"), INV, "name"),
         ("phi_builtin_name(0)", () -> phi_builtin_name(0), OOR, "i = 0"),
         ("phi_builtin_name(count + 1)", () -> phi_builtin_name(phi_builtin_count() + 1), OOR, "i = $(phi_builtin_count() + 1)"),
@@ -586,7 +586,7 @@ function bad_input_cases(good::Distribution, closed::Distribution, good_fit::Fit
         ("phi cells: sigma < 0", () -> closure_cells(phi_a, PB_LAW_ERGUN, fill(D_MEAN, 3), [1e-4, -1.0, 2e-4]), OOR, "sigma[1]"),
         ("phi cells: sigma = NaN", () -> closure_cells(phi_a, PB_LAW_ERGUN, fill(D_MEAN, 3), [1e-4, NaN, 2e-4]), INV, "sigma[1]"),
         ("phi cells: d_mean = 0", () -> closure_cells(phi_a, PB_LAW_ERGUN, [D_MEAN, 0.0], [1e-4, 1e-4]), OOR, "d_mean[1]"),
-        ("phi cells: an invalid extrapolated cell", () -> closure_cells(phi_a, PB_LAW_ERGUN, fill(D_MEAN, 3), [1e-4, 30e-3, 2e-4]; extrapolate = true), OOR, "cell 1"),
+        ("phi cells: an invalid extrapolated cell", () -> closure_cells(phi_a, PB_LAW_ERGUN, fill(D_MEAN, 3), [1e-4, 30e-3, 2e-4]; extrapolate = true), "PB_ERR_NUMERICAL", "cell 1"),
         ("phi cells: law = 8", () -> closure_cells(phi_a, 8, [D_MEAN], [SIGMA]), OOR, "law = 8"),
         ("phi cells: a network law without K", () -> closure_cells(phi_a, PB_LAW_NETWORK_MACDONALD_ROUGH, [D_MEAN], [SIGMA]), "PB_ERR_UNSUPPORTED", "no function for K"),
         ("phi cells: keep_invalid = 1 (not a Bool)", () -> closure_cells(phi_a, PB_LAW_ERGUN, [D_MEAN], [SIGMA]; keep_invalid = 1), INV, "keep_invalid"),
@@ -2582,7 +2582,7 @@ end
     @test ok.d[2] == closure(a, PB_LAW_ERGUN, D_MEAN, 2e-3; extrapolate = true).d
     ss = [0.1e-3, 30e-3, 0.2e-3]
     err = thrown(() -> closure_cells(a, PB_LAW_ERGUN, dd, ss; extrapolate = true))
-    @test err isa PoreBedError && err.status == PB_ERR_OUT_OF_RANGE && occursin("cell 1", err.message)
+    @test err isa PoreBedError && err.status == PB_ERR_NUMERICAL && occursin("cell 1", err.message)
     kept = closure_cells(a, PB_LAW_ERGUN, dd, ss; extrapolate = true, keep_invalid = true)
     @test kept.flags == Int32[0, PB_PHI_VALUE_EXTRAPOLATED | PB_PHI_VALUE_INVALID, 0]
     @test isnan(kept.d[2]) && isnan(kept.f[2]) && isnan(kept.porosity[2])

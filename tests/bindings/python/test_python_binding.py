@@ -2390,7 +2390,7 @@ class PhiModelTest(unittest.TestCase):
         with self.assertRaises(porebed.Error) as caught:
             a.closure_cells(porebed.LAW_ERGUN, D_MEAN, sigma, extrapolate=True)
         e = caught.exception
-        self.assertEqual(e.status_name, "PB_ERR_OUT_OF_RANGE")
+        self.assertEqual(e.status_name, "PB_ERR_NUMERICAL")  # cells written: a status of its own
         self.assertIn("cell 1", e.message)
         self.assertIsInstance(e.report, porebed.CellClosures)
         self.assertEqual(e.report.flags[1],
@@ -4272,9 +4272,9 @@ BAD_PHI_INPUTS = [
      lambda: capi.pb_phi_model_builtin_name(capi.pb_phi_model_builtin_count()),
      (VALUE, None, None)),
     # constructors: built-ins
-    ("builtin paper-C", lambda: PM.builtin("paper-C"), (ERR, OOR, "name = 'paper-C'")),
-    ("builtin empty name", lambda: PM.builtin(""), (ERR, OOR, "name")),
-    ("builtin lower case", lambda: PM.builtin("paper-a"), (ERR, OOR, "paper-A")),
+    ("builtin paper-C", lambda: PM.builtin("paper-C"), (ERR, INV, 'name = "paper-C"')),
+    ("builtin empty name", lambda: PM.builtin(""), (ERR, INV, "name")),
+    ("builtin lower case", lambda: PM.builtin("paper-a"), (ERR, INV, "paper-A")),
     ("builtin name with NUL", lambda: PM.builtin("paper-A\0"), (ERR, INV, "name")),
     ("builtin name None", lambda: PM.builtin(None), (TypeError, None, "name")),
     ("builtin name an int", lambda: PM.builtin(0), (TypeError, None, "name")),
@@ -4566,7 +4566,7 @@ BAD_PHI_INPUTS = [
      lambda: _cells(LE, D_MEAN, [0.1e-3, 3e-3, 0.2e-3]), (ERR, OOR, "cell 1")),
     ("closure_cells extrapolated out of the law's domain",
      lambda: _cells(LE, D_MEAN, [0.1e-3, 30e-3, 0.2e-3], extrapolate=True),
-     (ERR, OOR, "cell 1")),
+     (ERR, "PB_ERR_NUMERICAL", "cell 1")),
     ("closure_cells shapes that do not broadcast", lambda: _cells(LE, [D_MEAN] * 2, _SIGMAS3),
      (ERR, INV, "broadcast")),
     ("closure_cells d_mean of strings", lambda: _cells(LE, ["6e-3", "x"], [0.0, 0.0]),
