@@ -13,7 +13,6 @@
 #include "openfoam_file.h"
 #include "phi_model_source.h"
 #include "units.h"
-#include "util/atomic_file.h"
 
 namespace pb::cli {
 namespace {
@@ -99,6 +98,16 @@ nlohmann::json units_json() {
   return units;
 }
 
+// The JSON object's fluid and unit keys, shared by the outputs with and without a model.
+void print_json(nlohmann::json out, const ClosureOptions& o) {
+  out["law"] = o.law;
+  out["mu"] = o.mu;
+  out["rho"] = o.rho;
+  out["velocity"] = o.velocity;
+  out["units"] = units_json();
+  std::cout << out.dump(2) << "\n";
+}
+
 void print_table(const std::vector<double>& v) {
   for (int32_t i = 0; i < PB_CLOSURE_COUNT; ++i)
     std::printf("  %-18s = %-14.8g %s\n", pb_closure_value_key(i), v[static_cast<std::size_t>(i)],
@@ -129,21 +138,14 @@ void run_without_model(const ClosureOptions& o, int32_t law) {
     std::snprintf(comment, sizeof comment, "porebed %s: %s, porosity %g, d32 %.8g m", pb_version_string(),
                   o.law.c_str(), o.porosity, v[PB_CLOSURE_D32]);
     if (!o.out.empty()) {
-      const std::string file = porosity_properties_file(comment, entry);
-      pb::write_file_atomically(o.out, [&](std::FILE* f) { std::fwrite(file.data(), 1, file.size(), f); });
+      write_porosity_properties(o.out, comment, entry);
     } else {
       std::cout << "// " << comment << "\n" << entry;
     }
     return;
   }
   if (o.json) {
-    nlohmann::json out = values_json(v);
-    out["law"] = o.law;
-    out["mu"] = o.mu;
-    out["rho"] = o.rho;
-    out["velocity"] = o.velocity;
-    out["units"] = units_json();
-    std::cout << out.dump(2) << "\n";
+    print_json(values_json(v), o);
     return;
   }
   std::printf("porebed closure: %s, porosity %.6g, d32 = %.6g mm\n", o.law.c_str(), o.porosity,
@@ -200,8 +202,7 @@ void run_with_model(const ClosureOptions& o, int32_t law) {
       comment += line;
     }
     if (!o.out.empty()) {
-      const std::string file = porosity_properties_file(comment, entries);
-      pb::write_file_atomically(o.out, [&](std::FILE* f) { std::fwrite(file.data(), 1, file.size(), f); });
+      write_porosity_properties(o.out, comment, entries);
     } else {
       std::string commented;
       std::size_t start = 0;
@@ -224,15 +225,10 @@ void run_with_model(const ClosureOptions& o, int32_t law) {
       list.push_back(entry);
     }
     nlohmann::json out = o.zones.empty() ? list[0] : nlohmann::json{{"zones", list}};
-    out["law"] = o.law;
     out["model"] = pb_phi_model_text(model.get(), PB_PHI_FIELD_NAME);
     out["model_origin"] = pb_phi_model_text(model.get(), PB_PHI_FIELD_ORIGIN);
     out["d_mean"] = d_mean;
-    out["mu"] = o.mu;
-    out["rho"] = o.rho;
-    out["velocity"] = o.velocity;
-    out["units"] = units_json();
-    std::cout << out.dump(2) << "\n";
+    print_json(out, o);
     return;
   }
   std::printf("porebed closure: %s from the Phi model %s at d_mean = %.6g mm\n", o.law.c_str(), label.c_str(),
