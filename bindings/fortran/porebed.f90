@@ -2327,8 +2327,8 @@ contains
   !>                     outputs are unchanged on failure
   subroutine pb_psd_info(psd, n_bins, n_requested, total_count, ierr)
     type(pb_psd), intent(in) :: psd
-    integer(c_int64_t), intent(out), optional :: n_bins, n_requested
-    real(c_double), intent(out), optional :: total_count
+    integer(c_int64_t), intent(inout), optional :: n_bins, n_requested
+    real(c_double), intent(inout), optional :: total_count
     integer(c_int32_t), intent(out) :: ierr
     integer(c_int64_t) :: c_bins, c_requested
     real(c_double) :: c_total
@@ -2350,7 +2350,7 @@ contains
   !>               on failure
   subroutine pb_psd_moments(psd, mean, sd, d_min, d_max, ierr)
     type(pb_psd), intent(in) :: psd
-    real(c_double), intent(out), optional :: mean, sd, d_min, d_max
+    real(c_double), intent(inout), optional :: mean, sd, d_min, d_max
     integer(c_int32_t), intent(out) :: ierr
     real(c_double) :: c_mean, c_sd, c_min, c_max
 
@@ -2608,8 +2608,8 @@ contains
                                ierr)
     type(pb_fit), intent(in) :: fit
     integer(c_int32_t), intent(in) :: model
-    integer(c_int32_t), intent(out), optional :: status, n_params, whiteness
-    logical, intent(out), optional :: converged, exact_fit
+    integer(c_int32_t), intent(inout), optional :: status, n_params, whiteness
+    logical, intent(inout), optional :: converged, exact_fit
     integer(c_int32_t), intent(out) :: ierr
     integer(c_int32_t) :: c_status, c_params, c_converged, c_whiteness, c_exact
 
@@ -3163,7 +3163,7 @@ contains
   subroutine pb_tortuosity_correlation_range(index, porosity_min, porosity_max, parameter, &
                                              parameter_min, parameter_max, ierr)
     integer(c_int32_t), intent(in) :: index
-    real(c_double), intent(out), optional :: porosity_min, porosity_max, parameter, &
+    real(c_double), intent(inout), optional :: porosity_min, porosity_max, parameter, &
                                              parameter_min, parameter_max
     integer(c_int32_t), intent(out) :: ierr
     real(c_double) :: c_pmin, c_pmax, c_par, c_par_min, c_par_max
@@ -3324,9 +3324,9 @@ contains
   !>                    outputs unchanged on failure
   subroutine pb_bed_info(bed, n, lx, ly, lz, flags, ierr)
     type(pb_bed), intent(in) :: bed
-    integer(c_int64_t), intent(out), optional :: n
-    real(c_double), intent(out), optional :: lx, ly, lz
-    integer(c_int32_t), intent(out), optional :: flags
+    integer(c_int64_t), intent(inout), optional :: n
+    real(c_double), intent(inout), optional :: lx, ly, lz
+    integer(c_int32_t), intent(inout), optional :: flags
     integer(c_int32_t), intent(out) :: ierr
     integer(c_int64_t) :: c_n
     real(c_double) :: c_lx, c_ly, c_lz
@@ -3906,9 +3906,9 @@ contains
   !>                       outputs unchanged on failure
   subroutine pb_ptm_result_info(result, nx, ny, traced_paths, has_polylines, ierr)
     type(pb_ptm_result), intent(in) :: result
-    integer(c_int32_t), intent(out), optional :: nx, ny
-    integer(c_int64_t), intent(out), optional :: traced_paths
-    logical, intent(out), optional :: has_polylines
+    integer(c_int32_t), intent(inout), optional :: nx, ny
+    integer(c_int64_t), intent(inout), optional :: traced_paths
+    logical, intent(inout), optional :: has_polylines
     integer(c_int32_t), intent(out) :: ierr
     integer(c_int32_t) :: c_nx, c_ny, c_has
     integer(c_int64_t) :: c_traced
@@ -4389,9 +4389,9 @@ contains
   !>                        outputs unchanged on failure
   subroutine pb_pore_result_info(result, axis, pores, throats, tau_nx, tau_ny, ierr)
     type(pb_pore_result), intent(in) :: result
-    integer(c_int32_t), intent(out), optional :: axis
-    integer(c_int64_t), intent(out), optional :: pores, throats
-    integer(c_int32_t), intent(out), optional :: tau_nx, tau_ny
+    integer(c_int32_t), intent(inout), optional :: axis
+    integer(c_int64_t), intent(inout), optional :: pores, throats
+    integer(c_int32_t), intent(inout), optional :: tau_nx, tau_ny
     integer(c_int32_t), intent(out) :: ierr
     integer(c_int32_t) :: c_axis, c_nx, c_ny
     integer(c_int64_t) :: c_pores, c_throats

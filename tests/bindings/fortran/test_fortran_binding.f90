@@ -176,6 +176,7 @@ program test_fortran_binding
   call test_tortuosity()
   call test_permeability()
   call test_phi_model()
+  call test_optional_outputs_unchanged_on_failure()
   call test_log_callback()
   call snapshot_survivors()
   call test_bad_inputs()
@@ -254,6 +255,34 @@ contains
   ! ---------------------------------------------------------------------------------------
   ! helpers
   ! ---------------------------------------------------------------------------------------
+
+  ! The optional outputs of the info getters are intent(inout): "unchanged on failure" holds even
+  ! when the compiler treats the caller's earlier store as dead (gfortran 12 at -O2 did, with
+  ! intent(out), turning a -1 into 0 across a failed call).
+  subroutine test_optional_outputs_unchanged_on_failure()
+    type(pb_psd) :: unset_psd
+    type(pb_bed) :: unset_bed
+    type(pb_fit) :: unset_fit
+    integer(c_int64_t) :: n64
+    integer(c_int32_t) :: n32
+    real(c_double) :: total, lx
+    logical :: converged
+    n64 = -1
+    total = -1
+    call pb_psd_info(unset_psd, n_bins=n64, total_count=total, ierr=ierr)
+    call check(ierr == PB_ERR_NULL_POINTER .and. n64 == -1 .and. total == -1, &
+               'pb_psd_info wrote its optional outputs on failure')
+    n64 = -1
+    lx = -1
+    call pb_bed_info(unset_bed, n=n64, lx=lx, ierr=ierr)
+    call check(ierr == PB_ERR_NULL_POINTER .and. n64 == -1 .and. lx == -1, &
+               'pb_bed_info wrote its optional outputs on failure')
+    n32 = -1
+    converged = .true.
+    call pb_fit_model_info(unset_fit, 1, status=n32, converged=converged, ierr=ierr)
+    call check(ierr == PB_ERR_NULL_POINTER .and. n32 == -1 .and. converged, &
+               'pb_fit_model_info wrote its optional outputs on failure')
+  end subroutine test_optional_outputs_unchanged_on_failure
 
   subroutine check(ok, what)
     logical, intent(in) :: ok
