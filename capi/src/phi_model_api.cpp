@@ -324,7 +324,8 @@ pb_status pb_phi_model_add_function(pb_phi_model* model, int32_t quantity, int32
                                                      " parameters");
     const std::vector<double> p = pb::capi::input_array(params, n_params, "params");
     std::vector<double> c;
-    if (covariance != nullptr) c.assign(covariance, covariance + static_cast<std::size_t>(n_params) * n_params);
+    const auto k2 = static_cast<std::size_t>(n_params) * static_cast<std::size_t>(n_params);
+    if (covariance != nullptr) c.assign(covariance, covariance + k2);
     m.functions[static_cast<std::size_t>(q)] = pb::phi::function_from_printed(
         fit_model, p, c, x_unit, m.d_mean(), pb::phi::quantities()[static_cast<std::size_t>(q)].length_power, x_min,
         x_max, n_points);
