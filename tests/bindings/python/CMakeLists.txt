@@ -22,7 +22,8 @@ add_test(NAME python_binding
 set_tests_properties(python_binding PROPERTIES
   ENVIRONMENT "${_pb_py_test_env}"
   LABELS "python;bindings"
-  TIMEOUT 300)
+  # About 1 min here; the limit only catches a hang (CI's machine has run it 5x slower).
+  TIMEOUT 900)
 
 add_test(NAME python_binding_coverage
   COMMAND ${Python3_EXECUTABLE} "${CMAKE_CURRENT_SOURCE_DIR}/check_coverage.py"
