@@ -199,6 +199,38 @@ TEST(PathTracking, OverlongStepFailsTheStepGuard) {
   EXPECT_EQ(taken.status, PathStatus::NoCandidate);
 }
 
+// The search for the next particle is limited to a reach around the ideal location derived from
+// the step guard (path_tracker.cpp); it must stay exact when the nearest admissible sphere is far
+// away and the spheres nearer to the ideal location are all inadmissible. Here the only candidate
+// is 17.4 = 8.7 d_max above the ideal location, yet its step, about 6.3 = 3.2 d_max, passes the
+// 4 d_max guard; 400 decoys lie closer, all below the triangle (not candidates). Every rule set's
+// particle choice must find it and take exactly that step.
+TEST(PathTracking, FarCandidateBeyondManyNearerDecoysIsFound) {
+  const Point a{0, 0, 0}, b{2, 0, 0}, c{1, std::sqrt(3.0), 0};
+  const Point far{1, 1 / std::sqrt(3.0), 19};
+  std::vector<Point> centres{a, b, c, far};
+  for (int i = 0; i < 20; ++i)
+    for (int j = 0; j < 20; ++j) centres.push_back({-9.0 + i, -9.0 + j, -2.5 - 0.01 * (i + j)});
+  const Bed bed = make_bed(centres, 1.0);
+  const PtmBed frame(bed, 2);
+  ASSERT_DOUBLE_EQ(frame.d_max, 2.0);
+  const Point il{1, 1 / std::sqrt(3.0), kH};  // regular-tetrahedron apex over the base, edge 2
+  ASSERT_GT(distance(far, il), 8 * frame.d_max);
+  for (const auto choice : {pb::ptm::ParticleChoice::CentreDistance, pb::ptm::ParticleChoice::SurfaceDistance}) {
+    PtmOptions options;
+    options.particle_choice = choice;
+    const PathResult path = PathTracker(frame, options).trace({0, 1, 2}, true);
+    SCOPED_TRACE(static_cast<int>(choice));
+    EXPECT_EQ(path.steps, 1);
+    // All three base heights tie: the vertex dropped is the one farthest from the new sphere
+    // (all equally far here), then the lowest index, a; the new face is b, c, far.
+    ASSERT_GE(path.polyline.size(), 3u);
+    expect_point(path.polyline[2], centroid(b, c, far), 1e-12);
+    // Nothing is above the new face and the top (z 20) is 13.7 away: no candidate, far from the top.
+    EXPECT_EQ(path.status, PathStatus::NoCandidate);
+  }
+}
+
 TEST(PathTracking, BadBedsAreRefusedWithTheReason) {
   const auto message_of = [](const Bed& bed) {
     try {
