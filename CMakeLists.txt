@@ -57,7 +57,7 @@ if(PB_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# ---- dependencies (Debian 12 packages; see scripts/install-deps and DESIGN.md section 13) ----
+# ---- dependencies (Debian 12 packages; see scripts/install-deps and docs/method.md#dependencies) ----
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Ceres REQUIRED)
 find_package(Nanoflann REQUIRED)

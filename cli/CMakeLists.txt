@@ -1,4 +1,4 @@
-# The `porebed` command: a client of the C API like any other (DESIGN.md section 12).
+# The `porebed` command: a client of the C API like any other (docs/method.md#command-line).
 add_executable(porebed_cli
   main.cpp
   units.cpp

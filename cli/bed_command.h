@@ -1,4 +1,4 @@
-// `porebed bed generate` and `porebed bed props` (DESIGN.md sections 5, 6, 12).
+// `porebed bed generate` and `porebed bed props` (docs/method.md#rem, #indirect-properties, #command-line).
 #pragma once
 
 #include <CLI/CLI.hpp>

@@ -1,4 +1,4 @@
-// `porebed closure`: closure coefficients for a packed-bed zone (DESIGN.md sections 9, 12).
+// `porebed closure`: closure coefficients for a packed-bed zone (docs/method.md#closures, #command-line).
 #pragma once
 
 #include <CLI/CLI.hpp>

@@ -13,7 +13,7 @@
 namespace pb::cli {
 namespace {
 
-// The paper's 25 standard deviations (section 3.1 and DESIGN.md section 10), in millimetres.
+// The paper's 25 standard deviations (section 3.1 and docs/method.md#study), in millimetres.
 const std::vector<std::string> kPaperSigmas = {
     "0.0001mm", "0.001mm", "0.01mm", "0.10mm", "0.15mm", "0.20mm", "0.25mm", "0.30mm", "0.35mm",
     "0.40mm",   "0.45mm",  "0.50mm", "0.55mm", "0.60mm", "0.65mm", "0.70mm", "0.75mm", "0.80mm",

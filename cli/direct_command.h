@@ -1,4 +1,4 @@
-// `porebed direct`: direct properties of a distribution per sigma (DESIGN.md sections 4, 12).
+// `porebed direct`: direct properties of a distribution per sigma (docs/method.md#direct-properties, #command-line).
 #pragma once
 
 #include <CLI/CLI.hpp>

@@ -1,5 +1,5 @@
 // porebed: command-line driver over the C API. Exit status 0 on success; otherwise a one-line
-// message on stderr and a non-zero status (DESIGN.md section 12).
+// message on stderr and a non-zero status (docs/method.md#command-line).
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>

@@ -1,5 +1,5 @@
 // `porebed permeability FILE`: permeability of a bed file from its pore network, and the
-// shortest-path geometric tortuosity over the same network (DESIGN.md sections 12, 14).
+// shortest-path geometric tortuosity over the same network (docs/method.md#command-line, #pore-network).
 #pragma once
 
 #include <CLI/CLI.hpp>

@@ -1,4 +1,4 @@
-// `porebed study quick|paper|FILE --out DIR [--jobs N]` (DESIGN.md sections 10, 12; docs/study.md).
+// `porebed study quick|paper|FILE --out DIR [--jobs N]` (docs/method.md#study, #command-line; docs/study.md).
 #pragma once
 
 #include <CLI/CLI.hpp>

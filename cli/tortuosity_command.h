@@ -1,5 +1,5 @@
 // `porebed tortuosity FILE`: geometric tortuosity of a bed file by the Path Tracking Method on a
-// regular grid (DESIGN.md sections 7, 12).
+// regular grid (docs/method.md#ptm-rules, #command-line).
 #pragma once
 
 #include <CLI/CLI.hpp>

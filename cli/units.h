@@ -1,5 +1,5 @@
 // Lengths on the command line: SI metres by default, or with a unit suffix ("6.072mm", "0.1 mm",
-// "600um", "0.6e-3m"), as DESIGN.md section 12 asks.
+// "600um", "0.6e-3m"), as docs/method.md#command-line says.
 #pragma once
 
 #include <string>

@@ -1,5 +1,5 @@
 # Debian's libnanoflann-dev ships only /usr/include/nanoflann.hpp, no CMake package
-# (DESIGN.md section 13). Provides Nanoflann::nanoflann (header-only) and Nanoflann_VERSION.
+# (docs/method.md#dependencies). Provides Nanoflann::nanoflann (header-only) and Nanoflann_VERSION.
 find_path(Nanoflann_INCLUDE_DIR nanoflann.hpp)
 if(Nanoflann_INCLUDE_DIR)
   file(STRINGS "${Nanoflann_INCLUDE_DIR}/nanoflann.hpp" _pb_nf_version

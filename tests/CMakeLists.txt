@@ -49,6 +49,7 @@ target_link_libraries(porebed_capi_tests PRIVATE nlohmann_json::nlohmann_json)
 gtest_discover_tests(porebed_capi_tests DISCOVERY_TIMEOUT 60)
 
 add_subdirectory(symbols)
+add_subdirectory(repo)
 add_subdirectory(cli)
 add_subdirectory(study)
 add_subdirectory(bindings/python)

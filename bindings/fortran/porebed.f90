@@ -2183,7 +2183,7 @@ contains
   ! =======================================================================================
 
   !> Discretise a Gaussian distribution of diameters into `n_fractions` equal bins spanning
-  !> d_mean +- 4 sigma (the paper's Eqs. 3-4 as corrected in DESIGN.md section 3).
+  !> d_mean +- 4 sigma (the paper's Eqs. 3-4 as corrected in docs/method.md#psd).
   !> @param d_mean       mean diameter [m], finite and > 0
   !> @param sigma        standard deviation [m], finite and >= 0 (0: monodisperse); without
   !>                     `PB_PSD_TRUNCATE` it must be < d_mean/4
@@ -4187,7 +4187,7 @@ contains
   end function pb_ptm_summary_unit
 
   ! =======================================================================================
-  ! Pore network: permeability and shortest-path tortuosity (DESIGN.md section 14)
+  ! Pore network: permeability and shortest-path tortuosity (docs/method.md#pore-network)
   ! =======================================================================================
 
   !> New options for `pb_permeability()`, every one at its documented default (docs/pore.md).
@@ -4269,7 +4269,7 @@ contains
     str = pb_c_string(c_pb_pore_option_key(c_index(index)))
   end function pb_pore_option_key
 
-  !> Permeability of a bed from its pore network (DESIGN.md section 14): pores are the
+  !> Permeability of a bed from its pore network (docs/method.md#pore-network): pores are the
   !> tetrahedra of the regular triangulation of the spheres and of the six box walls, throats
   !> their shared facets, conductance g = A_f R_h^2 / (2 mu L); pressures 1 and 0 are imposed
   !> in the pores on the inlet and outlet walls normal to `axis`, the lateral walls pass no

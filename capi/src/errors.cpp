@@ -17,7 +17,7 @@ struct LogState {
 };
 
 LogState& log_state() {
-  static LogState state;  // the one process-wide setting (DESIGN.md section 2, rule 6)
+  static LogState state;  // the one process-wide setting (docs/method.md#c-api, rule 6)
   return state;
 }
 

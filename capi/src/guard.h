@@ -1,6 +1,6 @@
 // The boundary between the C ABI and the C++ core. Every entry point runs its body through
 // pb::capi::guarded(), which turns any exception into a pb_status plus pb_last_error() text, so
-// that nothing is thrown across the ABI (DESIGN.md section 2, rule 2).
+// that nothing is thrown across the ABI (docs/method.md#c-api, rule 2).
 #pragma once
 
 #include <new>

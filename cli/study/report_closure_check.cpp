@@ -215,7 +215,7 @@ std::string section(const Input& in, const std::string& heading) {
   }
   h += "<p class=\"note\">Every packed bed's permeability K from its pore network (pb_permeability: the regular "
        "triangulation of the spheres and walls, throat conductances, the Stokes flow between the inlet and outlet "
-       "walls, DESIGN.md section 14) against the permeability K<sub>closure</sub> = 1/A each closure predicts with "
+       "walls, docs/method.md#pore-network) against the permeability K<sub>closure</sub> = 1/A each closure predicts with "
        "the bed's own porosity \u03c6, Sauter diameter d<sub>32</sub> = 6/S<sub>0,Carman</sub> (both of the "
        "pore summary) and, for the paper's form, the bed's PTM \u03c4\u0304. A ratio K/K<sub>closure</sub> above 1: "
        "the closure predicts too small a permeability (too large a pressure drop). The box walls are slip planes "
@@ -324,10 +324,10 @@ std::string section(const Input& in, const std::string& heading) {
     for (const std::string& f : in.pore_failures) list += (list.empty() ? "" : "; ") + escape(f);
     h += "<p class=\"note bad\">Beds without a permeability: " + list + ".</p>";
   }
-  h += "<p class=\"note\">For reference (DESIGN.md section 14): YADE's FlowEngine, the pore-scale model this one "
+  h += "<p class=\"note\">For reference (docs/method.md#pore-network): YADE's FlowEngine, the pore-scale model this one "
        "follows, gives 1.03\u20131.06 \u00d7 Ergun and 1.24\u20131.28 \u00d7 Kozeny\u2013Carman (180) on "
        "10 000-sphere REM beds at \u03c6 = 0.413. Macdonald's viscous term is Kozeny\u2013Carman's 180: its ratio "
-       "is that row's. The paper's literal form counts tortuosity twice (DESIGN.md section 9: the 5 already holds "
+       "is that row's. The paper's literal form counts tortuosity twice (docs/method.md#closures: the 5 already holds "
        "Carman's \u03c4<sub>f</sub> \u2248 2): its K<sub>closure</sub> is the 180 form's divided by "
        "\u03c4<sup>2</sup>. ergun_constant and kozeny_constant are the same number, the c of c (1 \u2212 "
        "\u03c6)<sup>2</sup>/(\u03c6<sup>3</sup> d<sub>32</sub><sup>2</sup>) = 1/K, set against 150 and 180.</p>";

@@ -1,7 +1,7 @@
 // The closure check of a study (docs/study.md): every packed bed's pore-network permeability K
-// (pb_permeability, DESIGN.md section 14) against the permeability 1/A each closure predicts with
+// (pb_permeability, docs/method.md#pore-network) against the permeability 1/A each closure predicts with
 // the bed's own porosity, Sauter diameter d32 = 6/S0,Carman and PTM tau (pb_closure_coefficients,
-// DESIGN.md section 9). The per-bed values feed results.csv and fits.json (study_results.cpp);
+// docs/method.md#closures). The per-bed values feed results.csv and fits.json (study_results.cpp);
 // the report's "Closure check" section and its shortest-path tau figure are drawn here from
 // results.csv and the fits (study_report.cpp gathers them).
 #pragma once

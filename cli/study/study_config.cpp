@@ -12,7 +12,7 @@
 namespace pb::cli {
 namespace {
 
-// The paper's 25 standard deviations [mm] (section 3; DESIGN.md section 10).
+// The paper's 25 standard deviations [mm] (section 3; docs/method.md#study).
 const double kPaperSigmasMm[] = {0.0001, 0.001, 0.01, 0.10, 0.15, 0.20, 0.25, 0.30, 0.35, 0.40, 0.45, 0.50, 0.55,
                                  0.60,   0.65,  0.70, 0.75, 0.80, 0.85, 0.90, 0.95, 1.00, 1.05, 1.10, 1.15};
 

@@ -1510,7 +1510,7 @@ std::string table5(const Context& c) {
     out += "</tr>";
   }
   out +=
-      "</table><p class=\"note\">The paper's Table 5 has known slips (docs: DESIGN.md section 8): S<sub>0,Carman</sub> "
+      "</table><p class=\"note\">The paper's Table 5 has known slips (docs/method.md#paper-typos): S<sub>0,Carman</sub> "
       "at "
       "\u03c3 = 0.6 should be about \u22120.20, and the S<sub>0,Kozeny</sub> entry at 1.15 repeats Carman's. Its "
       "\u03c4 row "
@@ -1844,7 +1844,7 @@ std::string build_html(const Context& c) {
       "<b>Table 3 (paper).</b> Direct (analytical) values of the requested distribution at \u03c6<sub>e</sub>, "
       "fitted against \u03c3 [mm] (one set shown: they do not depend on k), next to the paper's \u201chat\u201d "
       "functions. "
-      "The paper chose its forms by hand (DESIGN.md section 8: AIC picks the cubic for l<sub>c</sub> and "
+      "The paper chose its forms by hand (docs/method.md#fitting: AIC picks the cubic for l<sub>c</sub> and "
       "S<sub>0</sub>).",
       "table3_direct");
   h += "</section>\n";

@@ -1,5 +1,5 @@
 # Permeability of a packed bed from its pore network, and the shortest-path tortuosity
-# (DESIGN.md section 14). The bed is a simple cubic packing of 6 × 6 × 8 spheres of radius 1 mm
+# (docs/method.md#pore-network). The bed is a simple cubic packing of 6 × 6 × 8 spheres of radius 1 mm
 # on a 2 mm lattice whose centres are displaced by 0.2 µm sines (so that no four are coplanar),
 # in the box tangent to it, or the bed of a CSV file (`x,y,z,r` [m], as generate_bed.jl writes).
 # Prints the summary as `key = value unit` in SI units (K, K / K_Ergun, the shortest-path tau, ...),

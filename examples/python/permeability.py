@@ -1,5 +1,5 @@
 """Permeability of a packed bed from its pore network, and the shortest-path tortuosity
-(DESIGN.md section 14).
+(docs/method.md#pore-network).
 
 The bed is a simple cubic lattice of 6 x 6 x 8 spheres of radius 1 mm (centres moved by 0.2 um
 so that no four are coplanar) in the box tangent to it, or the bed of a CSV file (x,y,z,r [m],

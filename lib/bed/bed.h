@@ -1,4 +1,4 @@
-// A bed: spheres (centre, radius) in a container (DESIGN.md section 5). The container is an
+// A bed: spheres (centre, radius) in a container (docs/method.md#containers). The container is an
 // axis-aligned box [0, lx] x [0, ly] x [0, lz] with rigid walls, or periodic in x and/or y.
 // Coordinates are stored as separate arrays (structure of arrays) because the DEM force loop
 // streams through them.

@@ -1,4 +1,4 @@
-// The bed for ParaView (DESIGN.md section 5): a VTK legacy ASCII PolyData file with one vertex per
+// The bed for ParaView (docs/method.md#bed-files): a VTK legacy ASCII PolyData file with one vertex per
 // sphere centre and its radius and diameter as point data. In ParaView apply Glyph, glyph type
 // Sphere, scale array "diameter", scale factor 1 (the glyph sphere has radius 0.5), to see the
 // spheres at their true size; or scale by "radius" with factor 2.

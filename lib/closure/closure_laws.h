@@ -1,4 +1,4 @@
-// Pressure-drop closures of the form of the paper's Eq. 1 (DESIGN.md section 9):
+// Pressure-drop closures of the form of the paper's Eq. 1 (docs/method.md#closures):
 //
 //     -dp/dx = A mu v + B rho v^2,
 //

@@ -1,5 +1,5 @@
 // A ready `constant/porosityProperties` entry for OpenFOAM's DarcyForchheimer porosity model
-// (DESIGN.md section 9). OpenFOAM adds the momentum source S = -(mu d + rho |U| f / 2) U, so
+// (docs/method.md#closures). OpenFOAM adds the momentum source S = -(mu d + rho |U| f / 2) U, so
 // Eq. 1's coefficients map as d = A and f = 2B (ClosureCoefficients::d and ::f), isotropically.
 #pragma once
 

@@ -145,7 +145,7 @@ std::vector<TortuosityCorrelation> make_table() {
        "tau = sqrt(2)  (streamlines at 45 degrees; tau_f = 2)", K::Hydraulic, Q::Tau, nullptr,
        kNone, kNone, kNone, 0.0, 1.0,
        "UNCONFIRMED text; the constant is the tau_f ~ 2 inside the Kozeny-Carman constant 5 "
-       "(DESIGN.md section 9). Independent of porosity.",
+       "(docs/method.md#closures). Independent of porosity.",
        carman},
   };
 }

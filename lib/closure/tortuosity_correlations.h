@@ -1,5 +1,5 @@
 // Published tortuosity-porosity correlations, for comparison with the measured geometric
-// tortuosity (paper section 3.5, Fig. 19; DESIGN.md section 9).
+// tortuosity (paper section 3.5, Fig. 19; docs/method.md#correlations).
 //
 // The literature mixes two quantities under the name "tortuosity": the path-length ratio
 // tau = Lp/L0 (what the Path Tracking Method measures) and the tortuosity factor tau^2 that
@@ -38,7 +38,7 @@ struct TortuosityCorrelation {
   double (*published_value)(double phi, double p);
 };
 
-// All correlations, in a fixed order (the order of DESIGN.md section 9, then additions).
+// All correlations, in a fixed order (the order listed in docs/method.md#correlations).
 const std::vector<TortuosityCorrelation>& tortuosity_correlations();
 
 // The entry with this key; pb::Error (InvalidArgument) naming the known keys otherwise.

@@ -1,5 +1,5 @@
 // Fit the six approximation functions of Table 2 to (x, y), rank them by AIC and test their
-// residuals for whiteness (DESIGN.md section 8; paper section 2.2.4).
+// residuals for whiteness (docs/method.md#fitting; paper section 2.2.4).
 #pragma once
 
 #include <vector>

@@ -1,4 +1,4 @@
-// What fitting the six models to one data set gives (DESIGN.md section 8).
+// What fitting the six models to one data set gives (docs/method.md#fitting).
 #pragma once
 
 #include <string>

@@ -1,6 +1,6 @@
 // The forms the fitter works in. Data are scaled (x~ = x/sx, y~ = y/sy) so that sigma given in
 // metres (1e-7..1e-3) or millimetres conditions the problem equally, and the exponential and
-// power models are written so that they stay finite as p3 -> 0 (DESIGN.md section 8):
+// power models are written so that they stay finite as p3 -> 0 (docs/method.md#fitting):
 //   M4: y~ = t0 + t1 E(t2, x~),      M5: y~ = t0 + t1 E(t2, ln x~),   E(c, u) = (e^{cu} - 1)/c,
 // which tends to t0 + t1 u (a line) as c -> 0 instead of blowing up as p1 + p2 e^{p3 x} does.
 // Polynomials and M6 are linear in t. to_public() maps t back to the paper's p1..pk, with the

@@ -1,5 +1,5 @@
 // Ceres Levenberg-Marquardt refinement of one model in the scaled internal form, and its
-// parameter covariance (dense SVD, DESIGN.md section 8).
+// parameter covariance (dense SVD, docs/method.md#fitting).
 #pragma once
 
 #include <vector>

@@ -1,4 +1,4 @@
-// Akaike ranking of the fitted models (DESIGN.md section 8).
+// Akaike ranking of the fitted models (docs/method.md#fitting).
 #pragma once
 
 #include "fit/fit_result.h"

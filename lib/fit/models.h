@@ -1,4 +1,4 @@
-// The six approximation functions of the paper's Table 2 (DESIGN.md section 8), in their public
+// The six approximation functions of the paper's Table 2 (docs/method.md#fitting), in their public
 // form y = f(x; p1..pk), as the paper prints them.
 #pragma once
 

@@ -1,7 +1,7 @@
 // The normalised sensitivity indicator of the paper's Eqs. 21-24:
 //   |I| = ((y(x) - y_b)/y_b) / ((x - x_b)/x_b),
 // the relative change of an output per relative change of sigma from the base sigma_b (the paper
-// uses sigma_b = sigma_e = 0.05 mm). DESIGN.md section 8 lists the slips of the paper's Table 5.
+// uses sigma_b = sigma_e = 0.05 mm). docs/method.md#paper-typos lists the slips of the paper's Table 5.
 #pragma once
 
 #include <vector>

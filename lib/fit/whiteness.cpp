@@ -17,7 +17,7 @@ WhitenessResult whiteness_test(const std::vector<double>& e, bool exact_fit) {
     return w;
   }
   if (w.lags < 1) return w;
-  // c_k = (1/N) sum_{t} e_t e_{t+k}; r_k = c_k / c_0 (DESIGN.md section 8).
+  // c_k = (1/N) sum_{t} e_t e_{t+k}; r_k = c_k / c_0 (docs/method.md#fitting).
   auto c = [&](int k) {
     double s = 0;
     for (int t = 0; t + k < n; ++t) s += e[t] * e[t + k];

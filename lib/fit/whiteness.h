@@ -1,4 +1,4 @@
-// Whiteness of residuals (DESIGN.md section 8; the paper's reference [25], Ljung): are the
+// Whiteness of residuals (docs/method.md#fitting; the paper's reference [25], Ljung): are the
 // residuals of a fit, ordered by x, free of structure the model missed?
 #pragma once
 

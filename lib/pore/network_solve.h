@@ -1,4 +1,4 @@
-// Stokes flow through the pore network (DESIGN.md section 14): conductance
+// Stokes flow through the pore network (docs/method.md#pore-network): conductance
 // g = A_f R_h^2 / (2 mu L) per throat, mass balance in every pore, pressure 1 on the pores of
 // the inlet wall and 0 on those of the outlet wall, no flux through the lateral walls; a sparse
 // SPD system solved by conjugate gradients preconditioned by smoothed-aggregation multigrid

@@ -1,4 +1,4 @@
-// The pore network for ParaView: a VTK legacy ASCII PolyData file (DESIGN.md section 14).
+// The pore network for ParaView: a VTK legacy ASCII PolyData file (docs/method.md#pore-network).
 #pragma once
 
 #include <string>

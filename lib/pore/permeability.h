@@ -1,5 +1,5 @@
 // Permeability of a bed from its pore network, and the shortest-path geometric tortuosity over
-// the same network (DESIGN.md section 14, docs/pore.md). Pores are the tetrahedra of the regular
+// the same network (docs/method.md#pore-network, docs/pore.md). Pores are the tetrahedra of the regular
 // (weighted Delaunay) triangulation of the spheres and of the six box walls (virtual spheres of
 // infinite radius, taken in the limit: planes); throats are their shared facets. Conductance
 // g = A_f R_h^2 / (2 mu L), a sparse SPD solve for an imposed pressure drop along one axis, and

@@ -1,4 +1,4 @@
-// Geometry of the pore network (DESIGN.md section 14): pore centres and fluid volumes, throat
+// Geometry of the pore network (docs/method.md#pore-network): pore centres and fluid volumes, throat
 // fluid areas, wetted perimeters, hydraulic radii and lengths, from the regular triangulation.
 // Walls are planes (the limit of YADE's virtual spheres): a pore touching walls is the limit of
 // its tetrahedron, the polytope spanned by its sphere centres and their projections onto its

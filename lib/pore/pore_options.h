@@ -1,6 +1,6 @@
-// Parameters of the pore-network permeability and shortest-path tortuosity (DESIGN.md section
-// 14, docs/pore.md). The C API sets them by key (pb_pore_options_set), so the keys below are a
-// stable contract.
+// Parameters of the pore-network permeability and shortest-path tortuosity (docs/pore.md,
+// docs/method.md#pore-network). The C API sets them by key (pb_pore_options_set), so the keys
+// below are a stable contract.
 #pragma once
 
 #include <string>

@@ -1,5 +1,5 @@
 // The regular (weighted Delaunay, weights r^2) triangulation of a bed's spheres and of its six
-// box walls (DESIGN.md section 14). Each wall is YADE's virtual sphere of very large radius
+// box walls (docs/method.md#pore-network). Each wall is YADE's virtual sphere of very large radius
 // tangent to the face; the triangulation's combinatorics come from CGAL with exact predicates,
 // and everything geometric downstream treats the walls in the limit of infinite radius: planes.
 // This is the only file that includes CGAL.

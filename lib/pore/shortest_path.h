@@ -1,4 +1,4 @@
-// Shortest-path geometric tortuosity over the pore network (DESIGN.md section 14): Dijkstra over
+// Shortest-path geometric tortuosity over the pore network (docs/method.md#pore-network): Dijkstra over
 // pore centres joined through throat centres, from the outlet wall's pores to every pore. A
 // throat centre lies on the dual edge between its two pore centres, so an edge's two
 // half-segments add up to the distance between the centres: paths run along the edges of the

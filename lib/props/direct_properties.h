@@ -1,5 +1,5 @@
 // Direct (analytical) properties of the bed a distribution forms at a target porosity
-// (DESIGN.md section 4; paper Table 1, Eqs. 7-10, section 3.2).
+// (docs/method.md#direct-properties; paper Table 1, Eqs. 7-10, section 3.2).
 #pragma once
 
 #include "psd/size_distribution.h"

@@ -1,5 +1,5 @@
 // Indirect properties: what a generated (or imported) bed actually is, measured from its spheres
-// (DESIGN.md section 5, paper section 3.4). The fields are capi/lists/indirect_properties.txt, in
+// (docs/method.md#indirect-properties, paper section 3.4). The fields are capi/lists/indirect_properties.txt, in
 // its order and with its names; keep them in step.
 #pragma once
 

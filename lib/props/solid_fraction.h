@@ -1,7 +1,7 @@
-// The solid fraction inside the container with overlaps and wall clipping counted once (DESIGN.md
-// section 5), which the paper's V_s = sum 4/3 pi r^3 does not give for a DEM bed whose spheres
-// overlap and press into the walls. Estimated by Monte Carlo, as no closed form exists for the
-// union of many overlapping spheres cut by a box.
+// The solid fraction inside the container with overlaps and wall clipping counted once
+// (docs/method.md#indirect-properties), which the paper's V_s = sum 4/3 pi r^3 does not give for a
+// DEM bed whose spheres overlap and press into the walls. Estimated by Monte Carlo, as no closed
+// form exists for the union of many overlapping spheres cut by a box.
 #pragma once
 
 #include <cstdint>

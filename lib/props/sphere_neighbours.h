@@ -1,7 +1,7 @@
-// Finding the spheres near a point or a sphere in O(1), for the indirect properties (DESIGN.md
-// section 5): contacts between spheres and the points of the solid-fraction estimate. Builds on
-// the REM's cell grid and adds what the properties need besides: periodic images, centres
-// outside the box, and a memory order that keeps large beds fast.
+// Finding the spheres near a point or a sphere in O(1), for the indirect properties
+// (docs/method.md#indirect-properties): contacts between spheres and the points of the
+// solid-fraction estimate. Builds on the REM's cell grid and adds what the properties need besides:
+// periodic images, centres outside the box, and a memory order that keeps large beds fast.
 #pragma once
 
 #include <cstddef>

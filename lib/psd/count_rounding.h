@@ -1,4 +1,4 @@
-// Turning bin probabilities into particle counts (DESIGN.md section 3).
+// Turning bin probabilities into particle counts (docs/method.md#psd).
 #pragma once
 
 #include <cstdint>

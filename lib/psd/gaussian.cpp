@@ -9,7 +9,7 @@
 namespace pb {
 namespace {
 
-constexpr double kHalfWidth = 4.0;  // bins span +-4 sigma (DESIGN.md section 3)
+constexpr double kHalfWidth = 4.0;  // bins span +-4 sigma (docs/method.md#psd)
 constexpr std::int32_t kMaxFractions = 1000000;
 constexpr std::int64_t kMaxParticles = 1000000000000LL;
 

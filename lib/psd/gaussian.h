@@ -1,4 +1,4 @@
-// Gaussian and log-normal distributions discretised the paper's way (DESIGN.md section 3, the
+// Gaussian and log-normal distributions discretised the paper's way (docs/method.md#psd, the
 // corrected reading of the paper's Eqs. 3-4).
 #pragma once
 

@@ -1,4 +1,4 @@
-// One path of the Path Tracking Method (paper section 2.2.3, Fig. 1; DESIGN.md section 7): from a
+// One path of the Path Tracking Method (paper section 2.2.3, Fig. 1; docs/method.md#ptm-rules): from a
 // start triangle of three particles, step by step to the next tetrahedral structure until the top
 // plane. Every rule that the publications leave open is an option (ptm_options.h).
 #pragma once

@@ -1,6 +1,6 @@
 // A bed prepared for the Path Tracking Method: centres permuted into the PTM frame (z along the
 // chosen axis, x/y lateral), the KD-tree over them, the bottom and top planes and the lateral
-// extent (DESIGN.md section 7). Built once per run and shared read-only by all paths.
+// extent (docs/method.md#ptm-rules). Built once per run and shared read-only by all paths.
 #pragma once
 
 #include "bed/bed.h"

@@ -1,4 +1,4 @@
-// Rules and parameters of the Path Tracking Method on a regular grid (DESIGN.md section 7).
+// Rules and parameters of the Path Tracking Method on a regular grid (docs/method.md#ptm-rules).
 // The publications leave several rules open; porebed fixes them as "rule set S0" and keeps each
 // one a named option so that variants can be compared (docs/ptm.md). The C API sets them by key
 // (pb_ptm_options_set), so the keys below are a stable contract.

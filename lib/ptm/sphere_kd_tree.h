@@ -1,4 +1,4 @@
-// The one adaptor between porebed and nanoflann (DESIGN.md section 13: Debian ships nanoflann
+// The one adaptor between porebed and nanoflann (docs/method.md#dependencies: Debian ships nanoflann
 // 1.4, whose API predates 1.5, so nothing else includes <nanoflann.hpp>).
 //
 // A KD-tree over sphere centres, built once per bed and then shared read-only by all paths. Its

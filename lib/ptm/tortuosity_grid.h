@@ -1,4 +1,4 @@
-// The Regular Grid Method (paper sections 2.2.3, 3.5; DESIGN.md section 7): n_x x n_y
+// The Regular Grid Method (paper sections 2.2.3, 3.5; docs/method.md#ptm-rules): n_x x n_y
 // cell-centred start points on the bottom plane, one PTM path from each, and the statistics of
 // the tau map. Paths that start on the same first triangle are the same path, so each distinct
 // start triangle is traced once and shared (the "areas of equal tortuosity" of the paper's

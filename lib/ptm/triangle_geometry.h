@@ -1,6 +1,7 @@
-// Geometry of the tetrahedral structure of the Path Tracking Method (paper Fig. 1, DESIGN.md
-// section 7): a triangle of three sphere centres, its gravity centre GC, its upward normal and
-// the ideal location IL of the fourth particle. The frame is the PTM frame: z along the paths.
+// Geometry of the tetrahedral structure of the Path Tracking Method (paper Fig. 1,
+// docs/method.md#ptm-rules): a triangle of three sphere centres, its gravity centre GC, its upward
+// normal and the ideal location IL of the fourth particle. The frame is the PTM frame: z along the
+// paths.
 #pragma once
 
 #include "ptm/sphere_kd_tree.h"

@@ -1,5 +1,5 @@
 // The starting state of the Radius Expansion Method: spheres at random, non-overlapping
-// positions inside the box, all radii scaled by one common factor (DESIGN.md section 6).
+// positions inside the box, all radii scaled by one common factor (docs/method.md#rem).
 #pragma once
 
 #include <cstdint>

@@ -1,7 +1,7 @@
-// The Radius Expansion Method as a soft-sphere discrete-element simulation (DESIGN.md
-// section 6; paper section 2.2.2): a random cloud in a walled box grows (all radii x (1 + k) per
-// step, slowed by stress feedback) until the porosity reaches the target, then relaxes at fixed
-// radii. Linear spring-dashpot normal contacts, tangential springs with Coulomb friction,
+// The Radius Expansion Method as a soft-sphere discrete-element simulation (docs/rem.md,
+// docs/method.md#rem; paper section 2.2.2): a random cloud in a walled box grows (all radii x
+// (1 + k) per step, slowed by stress feedback) until the porosity reaches the target, then relaxes
+// at fixed radii. Linear spring-dashpot normal contacts, tangential springs with Coulomb friction,
 // rotations, non-viscous damping, no gravity; friction is reduced in steps while the packing
 // carries load, as in YADE's recipe the paper used.
 #pragma once

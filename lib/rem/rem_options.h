@@ -1,4 +1,4 @@
-// Parameters of the Radius Expansion Method (DESIGN.md section 6). Every field has a documented
+// Parameters of the Radius Expansion Method (docs/method.md#rem). Every field has a documented
 // default that follows the paper (section 3.3) or YADE's recipe it used; the C API sets them by
 // key (pb_rem_options_set), so the keys below are a stable contract.
 #pragma once

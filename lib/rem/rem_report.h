@@ -1,4 +1,4 @@
-// What a Radius Expansion run reports (DESIGN.md section 6, issue 3): enough to judge the bed.
+// What a Radius Expansion run reports (docs/method.md#rem, issue 3): enough to judge the bed.
 #pragma once
 
 #include <cstdint>

@@ -1,5 +1,5 @@
 // Writing a file so that readers only ever see the old content or the complete new one: a study
-// resumes from the files it wrote (DESIGN.md section 5), and a run killed mid-write, a full disk or
+// resumes from the files it wrote (docs/method.md#study), and a run killed mid-write, a full disk or
 // a writer that throws must never leave a truncated bed that a later run takes for a good one.
 #pragma once
 

@@ -1,6 +1,6 @@
 // Argument checks shared by the core. Each throws pb::Error with a message of the form
 // "<name> = <value> is out of range; it must be <rule>" so that every caller sees the argument
-// and its allowed range, as the C API rules require (DESIGN.md section 2, rule 3).
+// and its allowed range, as the C API rules require (docs/method.md#c-api, rule 3).
 #pragma once
 
 #include <cstdint>

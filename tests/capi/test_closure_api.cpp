@@ -119,7 +119,7 @@ TEST(ClosureApi, BadArguments) {
 
 TEST(TortuosityCorrelations, EveryEntryIsDescribedAndAtLeastOne) {
   const int32_t n = pb_tortuosity_correlation_count();
-  ASSERT_GE(n, 13);  // the DESIGN.md section 9 list
+  ASSERT_GE(n, 13);  // the docs/method.md#correlations list
   for (int32_t i = 0; i < n; ++i) {
     const std::string key = pb_tortuosity_correlation_text(i, PB_CORRELATION_KEY);
     for (int32_t f = PB_CORRELATION_KEY; f <= PB_CORRELATION_CONFIRMATION; ++f)

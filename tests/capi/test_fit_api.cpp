@@ -165,7 +165,7 @@ TEST(ModelEval, FormulasAndParameterCounts) {
 
 // Table 5 of the paper (normalised sensitivity x 1e-2 at sigma = 0.6 and 1.15 mm, base
 // sigma_e = 0.05 mm), recomputed from the paper's own fitted functions for test set A, Eqs. 14-20
-// (the printed entries match these, not Table 3's). DESIGN.md section 8 lists two slips: the
+// (the printed entries match these, not Table 3's). docs/method.md#paper-typos lists the slips: the
 // S0,Carman entry at 0.6 (printed -0.78; Eq. 19 gives -0.20) and the S0,Kozeny entry at 1.15
 // (printed -0.39, Carman's value repeated; Eq. 18 gives -0.35). The tortuosity row (printed
 // 0.28, 2.03) does not follow from Eq. 20 either, which gives 0.06 and 0.11: a third slip,

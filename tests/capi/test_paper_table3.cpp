@@ -1,7 +1,7 @@
 // Acceptance of issue 2: the direct values for the paper's setup reproduce the fitted functions
 // of Sobieski & Lipinski (2019), Table 3, at all 25 sigma values: within 0.3 % for V_s, V_p, V,
 // l_c, S_p and 0.5 % for S0 (Kozeny, Carman). The published functions are read from
-// tests/data/paper-published.json (a copy of shared/data/paper-published.json; sigma in mm,
+// tests/data/paper-published.json (the values as printed; sigma in mm,
 // geometry in SI). The residual differences are the paper's rounding of its coefficients.
 #include <gtest/gtest.h>
 
@@ -60,7 +60,7 @@ TEST(PaperTable3, DirectValuesMatchTheFittedFunctions) {
       EXPECT_NEAR(v[q.index] / want - 1, 0, q.tolerance)
           << q.key << " at sigma = " << sigma_mm << " mm: porebed " << v[q.index] << ", Table 3 " << want;
     }
-    // The counts do not depend on sigma (DESIGN.md section 3) and their true total is reported.
+    // The counts do not depend on sigma (docs/method.md#psd) and their true total is reported.
     std::vector<double> counts(101);
     ASSERT_EQ(pb_psd_get_counts(psd, 101, counts.data()), PB_OK);
     if (first_counts.empty()) first_counts = counts;

@@ -1,6 +1,6 @@
-// Pore-network permeability and shortest-path tortuosity through the C ABI (DESIGN.md section
-// 14): options, argument validation and the summary list (fixture PoreApi), and the results of
-// real runs on a jittered simple-cubic lattice (fixture PoreApiReal).
+// Pore-network permeability and shortest-path tortuosity through the C ABI (docs/pore.md,
+// docs/method.md#pore-network): options, argument validation and the summary list (fixture
+// PoreApi), and the results of real runs on a jittered simple-cubic lattice (fixture PoreApiReal).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -458,7 +458,7 @@ TEST(PoreApiReal, LatticeGivesAFinitePermeabilityAndConsistentSummary) {
   pb_bed_destroy(bed);
 }
 
-// DESIGN.md section 14: the network gives about 0.945 x the Stokes value of Zick & Homsy (1982)
+// docs/pore.md (Validation): the network gives about 0.945 x the Stokes value of Zick & Homsy (1982)
 // on a simple-cubic lattice: drag factor 42.14 at solid fraction pi/6, K = 8 a^2 / (6 pi 42.14).
 // The walls of a 6 x 6 x 8 box move it; the band here only catches a wrong order of magnitude.
 TEST(PoreApiReal, LatticeIsNearTheStokesValue) {

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""`porebed bed generate` and `porebed bed props`: the DESIGN.md section 12 contract (small beds)."""
+"""`porebed bed generate` and `porebed bed props`: the docs/method.md#command-line contract (small beds)."""
 import json
 import os
 import subprocess

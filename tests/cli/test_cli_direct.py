@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""`porebed direct`: the DESIGN.md section 12 contract (table, --json keys, units, errors)."""
+"""`porebed direct`: the docs/method.md#command-line contract (table, --json keys, units, errors)."""
 import json
 import math
 import subprocess

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""`porebed fit` and `porebed closure`: the DESIGN.md section 12 contract."""
+"""`porebed fit` and `porebed closure`: the docs/method.md#command-line contract."""
 import json
 import os
 import re

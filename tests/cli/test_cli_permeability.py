@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""`porebed permeability FILE`: the DESIGN.md section 12 contract, the VTK file and errors.
+"""`porebed permeability FILE`: the docs/method.md#command-line contract, the VTK file and errors.
 
 The tests of class Permeability need the pore-network core (lib/pore); those of class Errors run
 before it."""

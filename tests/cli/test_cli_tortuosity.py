@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""`porebed tortuosity FILE`: the DESIGN.md section 12 contract, files, variants and errors."""
+"""`porebed tortuosity FILE`: the docs/method.md#command-line contract, files, variants and errors."""
 import json
 import math
 import os

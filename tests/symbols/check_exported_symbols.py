@@ -4,7 +4,7 @@
 Usage: check_exported_symbols.py NM LIBRARY SYMBOLS_FILE
 A symbol exported but not listed means the list (and the bindings' coverage) was forgotten; a
 listed symbol that is not exported means a declaration lost PB_API or was removed, which breaks
-the ABI within a version (DESIGN.md section 2, rule 7).
+the ABI within a version (docs/method.md#c-api, rule 7).
 """
 import subprocess
 import sys

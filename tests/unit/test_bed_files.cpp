@@ -1,4 +1,4 @@
-// Bed files (DESIGN.md section 5): CSV round trips bit for bit, malformed files are rejected with
+// Bed files (docs/method.md#bed-files): CSV round trips bit for bit, malformed files are rejected with
 // file:line, and writes are atomic (a failure never leaves a partial file or replaces a good one).
 #include <gtest/gtest.h>
 

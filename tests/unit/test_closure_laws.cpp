@@ -1,4 +1,4 @@
-// Closure laws of the form of Eq. 1 (DESIGN.md section 9): Kozeny-Carman, Ergun, Macdonald,
+// Closure laws of the form of Eq. 1 (docs/method.md#closures): Kozeny-Carman, Ergun, Macdonald,
 // the derived K/d/f and the pressure gradient.
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 
 namespace {
 
-// The paper's bed: d_e = 6.072 mm, phi_e = 0.413 (DESIGN.md section 10).
+// The paper's bed: d_e = 6.072 mm, phi_e = 0.413 (docs/method.md#study).
 constexpr double kPhi = 0.413;
 constexpr double kD = 6.072e-3;
 
@@ -55,7 +55,7 @@ TEST(Ergun, PaperBedByHand) {
   expect_rel(c.B, 2401.5643721783736, 1e-12);
   expect_rel(c.d, 19900032.276520398, 1e-12);
   expect_rel(c.f, 4803.1287443567472, 1e-12);
-  // The rounded published check (DESIGN.md section 1 use case): d ~ 1.99e7, f ~ 4.80e3.
+  // The rounded published check (the CFD use case: Ergun at the paper's d_e and phi_e): d ~ 1.99e7, f ~ 4.80e3.
   expect_rel(c.d, 1.99e7, 5e-3);
   expect_rel(c.f, 4.80e3, 5e-3);
 }

@@ -1,4 +1,4 @@
-// Counts from bin probabilities (DESIGN.md section 3).
+// Counts from bin probabilities (docs/method.md#psd).
 #include <gtest/gtest.h>
 
 #include <numeric>

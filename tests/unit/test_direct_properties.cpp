@@ -1,4 +1,4 @@
-// Direct properties from a distribution (DESIGN.md section 4; paper Table 1, Eqs. 7-10).
+// Direct properties from a distribution (docs/method.md#direct-properties; paper Table 1, Eqs. 7-10).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -88,7 +88,7 @@ TEST(FitPaperTable3, VolumesQuadraticWithoutLinearTerm) {
 }
 
 TEST(FitPaperTable3, AicPrefersTheCubicOnDirectData) {
-  // DESIGN.md section 8: on the direct data the paper's own choices for l_c (M2) and S0 (M4)
+  // docs/method.md#fitting: on the direct data the paper's own choices for l_c (M2) and S0 (M4)
   // are not what AIC picks; the cubic wins clearly.
   const auto rows = direct_data();
   const auto lc = pb::fit::fit_models(kSigmaMm, column(rows, [](const auto& r) { return r.lc; }), {}, 63);

@@ -1,4 +1,4 @@
-// Gaussian and log-normal discretisation (DESIGN.md section 3, the corrected paper Eqs. 3-4).
+// Gaussian and log-normal discretisation (docs/method.md#psd, the corrected paper Eqs. 3-4).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -21,7 +21,7 @@ pb::GaussianSpec paper_spec(double sigma) {
 TEST(Gaussian, BinsSpanFourSigmaAtMidPoints) {
   const auto psd = pb::make_gaussian(paper_spec(0.6e-3));
   ASSERT_EQ(psd.bin_count(), 101u);
-  // DESIGN.md section 3: d_i = d_e + sigma (z_lo + z_hi)/2, z edges -4 + 8i/n_f.
+  // docs/method.md#psd: d_i = d_e + sigma (z_lo + z_hi)/2, z edges -4 + 8i/n_f.
   EXPECT_NEAR(psd.diameters().front(), 6.072e-3 - 0.6e-3 * 4.0 * 100.0 / 101.0, 1e-18);
   EXPECT_NEAR(psd.diameters()[50], 6.072e-3, 1e-18);
   EXPECT_NEAR(psd.diameters().back(), 6.072e-3 + 0.6e-3 * 4.0 * 100.0 / 101.0, 1e-18);
@@ -37,7 +37,7 @@ TEST(Gaussian, ProbabilitiesAreSymmetricAndSumToTheWindow) {
 }
 
 TEST(Gaussian, FlooredCountsDoNotDependOnSigmaAndSumBelowN) {
-  // DESIGN.md section 3: with floored counts the total for N = 10 000, n_f = 101 is below N and
+  // docs/method.md#psd: with floored counts the total for N = 10 000, n_f = 101 is below N and
   // the same for every sigma.
   const auto a = pb::make_gaussian(paper_spec(1e-7));
   const auto b = pb::make_gaussian(paper_spec(1.15e-3));

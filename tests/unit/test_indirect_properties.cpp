@@ -1,4 +1,4 @@
-// Indirect properties of a bed (DESIGN.md section 5, paper section 3.4), by hand for one and two
+// Indirect properties of a bed (docs/method.md#indirect-properties, paper section 3.4), by hand for one and two
 // spheres, the Monte Carlo solid fraction against exact volumes (walls clip, overlaps count once),
 // and the O(N) contact search against a brute-force one.
 #include <gtest/gtest.h>

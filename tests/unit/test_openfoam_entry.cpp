@@ -1,4 +1,4 @@
-// The OpenFOAM DarcyForchheimer porosityProperties entry (DESIGN.md section 9): structure,
+// The OpenFOAM DarcyForchheimer porosityProperties entry (docs/method.md#closures): structure,
 // exact numbers, and refusal of negative/non-finite coefficients and bad names.
 #include <gtest/gtest.h>
 

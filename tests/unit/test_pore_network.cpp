@@ -1,4 +1,4 @@
-// Pore-network permeability and shortest-path tortuosity (lib/pore, DESIGN.md section 14).
+// Pore-network permeability and shortest-path tortuosity (lib/pore, docs/method.md#pore-network).
 #include <gtest/gtest.h>
 
 #include <Eigen/IterativeLinearSolvers>

@@ -1,4 +1,4 @@
-// Path Tracking Method (DESIGN.md section 7, rule set S0): the tetrahedral step, two ordered
+// Path Tracking Method (docs/method.md#ptm-rules, rule set S0): the tetrahedral step, two ordered
 // packings whose whole path is derived by hand below, and hand-built beds for every failure
 // status. Paths are traced with the core's PathTracker on the bed's own frame (axis z).
 #include <gtest/gtest.h>
@@ -61,7 +61,7 @@ const double kH = 2 * std::sqrt(2.0 / 3.0);  // height of a regular tetrahedron 
 
 // Three touching unit spheres and a fourth at the ideal location: the one step is from the
 // base's centroid to the centroid of a side face, length a/3, rise h/3, so length/rise =
-// (a/3) / (sqrt(2/3) a / 3) = sqrt(3/2) (DESIGN.md section 7, "Check").
+// (a/3) / (sqrt(2/3) a / 3) = sqrt(3/2) (docs/method.md#ptm-rules, "Check").
 TEST(PathTracking, RegularTetrahedronStepIsSqrtOneAndAHalf) {
   const Point a{0, 0, 0}, b{2, 0, 0}, c{1, std::sqrt(3.0), 0};
   const Point gc = centroid(a, b, c);

@@ -1,4 +1,4 @@
-// Tortuosity-porosity correlations (DESIGN.md section 9, paper Fig. 19): values at phi = 0.4
+// Tortuosity-porosity correlations (docs/method.md#correlations, paper Fig. 19): values at phi = 0.4
 // by hand, tau >= 1, the tau^2 conversion, the table's completeness and the errors.
 #include <gtest/gtest.h>
 

@@ -589,7 +589,7 @@ end
 
 Discretise a Gaussian distribution of diameters into `n_fractions` equal bins spanning
 `d_mean ± 4 sigma`, the paper's way (Sobieski & Lipiński 2019, Eqs. 3-4 as corrected in
-DESIGN.md section 3); bin counts are the bin probabilities times `n_particles`, rounded by
+docs/method.md#psd); bin counts are the bin probabilities times `n_particles`, rounded by
 `rounding`.
 
 - `d_mean` — mean diameter [m], finite and > 0
@@ -1152,7 +1152,7 @@ function sensitivity(x_base::Real, y_base::Real, x::AbstractVector, y::AbstractV
     return out
 end
 
-# ---- closures (paper Eq. 1; DESIGN.md section 9) --------------------------------------------
+# ---- closures (paper Eq. 1; docs/method.md#closures) --------------------------------------------
 
 # A string argument for a `const char*` parameter, or PB_ERR_INVALID_ARGUMENT naming it when it
 # holds a NUL byte (C would see only the text before it).
@@ -1373,7 +1373,7 @@ function closure_value_unit(i::Integer)
     return unsafe_string(@ccall libporebed.pb_closure_value_unit(index::Int32)::Cstring)
 end
 
-# ---- tortuosity-porosity correlations (paper Fig. 19; DESIGN.md section 9) ------------------
+# ---- tortuosity-porosity correlations (paper Fig. 19; docs/method.md#correlations) ------------------
 
 """
     tortuosity_correlation_count() -> Int
@@ -1456,7 +1456,7 @@ function tortuosity(key::Union{AbstractString,Symbol}, porosity::Real, parameter
     return tau[]
 end
 
-# ---- beds (DESIGN.md section 5; paper section 3.4) ------------------------------------------
+# ---- beds (docs/method.md#indirect-properties; paper section 3.4) ------------------------------------------
 
 """
     Bed
@@ -1788,7 +1788,7 @@ function bed_property_unit(i::Integer)
     return unsafe_string(@ccall libporebed.pb_bed_property_unit(index::Int32)::Cstring)
 end
 
-# ---- the Radius Expansion Method (DESIGN.md section 6; paper sections 2.2.2, 3.3) -----------
+# ---- the Radius Expansion Method (docs/method.md#rem; paper sections 2.2.2, 3.3) -----------
 
 """
     RemOptions(settings = (;); key = value, ...) -> RemOptions
@@ -2101,7 +2101,7 @@ end
 
 _rem_report(buffer::Vector{Float64}) = RemReport(ntuple(i -> buffer[i], Val(PB_REM_REPORT_COUNT)))
 
-# ---- geometric tortuosity: the Path Tracking Method on a regular grid (DESIGN.md section 7) --
+# ---- geometric tortuosity: the Path Tracking Method on a regular grid (docs/method.md#ptm-rules) --
 
 """
     PtmOptions(settings = (;); variant = nothing, key = value, ...) -> PtmOptions
@@ -2696,7 +2696,7 @@ function _late_exception(state::_ProgressState, result)
     return result
 end
 
-# ---- permeability from the pore network, shortest-path tortuosity (DESIGN.md section 14) -----
+# ---- permeability from the pore network, shortest-path tortuosity (docs/method.md#pore-network) -----
 
 """
     PoreOptions(settings = (;); key = value, ...) -> PoreOptions
@@ -3003,7 +3003,7 @@ end
 """
     permeability(bed::Bed; axis = :z, options = Dict(), progress = nothing) -> PermeabilityResult
 
-Permeability of `bed` from its pore network (DESIGN.md section 14), and the shortest-path
+Permeability of `bed` from its pore network (docs/method.md#pore-network), and the shortest-path
 geometric tortuosity over the same network. Pores are the tetrahedra of the regular
 triangulation of the spheres and of the six box walls (virtual spheres of infinite radius:
 planes), throats their shared facets with conductance g = A_f R_h² / (2 μ L_ij); pressures 1 and

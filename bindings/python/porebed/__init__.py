@@ -38,7 +38,7 @@ Geometric tortuosity by the Path Tracking Method (paper sections 2.2.3, 3.5)::
     print(result.tau_mean, result.paths_ok, result.tau_map.shape)   # tau_map[i, j], (nx, ny)
     result.write_heatmap_svg("tau.svg")
 
-Permeability from the pore network, and the shortest-path tortuosity (DESIGN.md section 14)::
+Permeability from the pore network, and the shortest-path tortuosity (docs/method.md#pore-network)::
 
     result = bed.permeability("z", options={"tau_nx": 50, "tau_ny": 50})  # or porebed.permeability
     print(result.K, result.K_over_ergun, result.summary["tau_shortest"], result.tau_map.shape)

@@ -1,5 +1,5 @@
 """Permeability of a bed from its pore network, and the shortest-path geometric tortuosity over
-the same network (DESIGN.md section 14, docs/pore.md).
+the same network (docs/method.md#pore-network, docs/pore.md).
 
 Pores are the tetrahedra of the regular triangulation of the spheres and of the six box walls,
 throats their shared facets; a Stokes solve for a pressure drop imposed between the inlet and
@@ -82,7 +82,7 @@ def pore_boundary_name(boundary):
 
 def permeability(bed, axis="z", options=None, progress=None):
     """Permeability of a bed from its pore network, and the shortest-path geometric tortuosity
-    (pb_permeability; DESIGN.md section 14). Also available as ``bed.permeability()``.
+    (pb_permeability; docs/method.md#pore-network). Also available as ``bed.permeability()``.
 
     Pores are the tetrahedra of the regular triangulation of the spheres and of the six box
     walls, throats their shared facets with conductance g = A_f R_h^2 / (2 mu L_ij); pressures 1

@@ -111,7 +111,7 @@ class GaussianTest(unittest.TestCase):
     def test_sizes(self):
         self.assertEqual(self.psd.n_bins, 101)
         self.assertEqual(self.psd.n_requested, 10000)
-        # floor(N p_i) loses 49 particles (DESIGN.md section 3)
+        # floor(N p_i) loses 49 particles (docs/method.md#psd)
         self.assertEqual(self.psd.total_count, 9951)
         self.assertEqual(self.psd.counts.sum(), 9951)
 

@@ -70,7 +70,7 @@ typedef enum pb_log_level {
 
 /** pb_count_rounding values (capi/lists/constants.txt). */
 typedef enum pb_count_rounding {
-  PB_COUNTS_FLOOR = 0, /**< n_i = floor(N p_i), the paper's reading (DESIGN.md section 3); the total may be below N */
+  PB_COUNTS_FLOOR = 0, /**< n_i = floor(N p_i), the paper's reading (docs/method.md#psd); the total may be below N */
   PB_COUNTS_LARGEST_REMAINDER = 1, /**< floor, then +1 to the bins with the largest remainders until the total is exactly N */
   PB_COUNTS_REAL = 2, /**< real-valued expected counts N p_i (no rounding) */
 } pb_count_rounding;
@@ -403,7 +403,7 @@ PB_API pb_status pb_set_log_callback(pb_log_fn callback, void* user, int32_t min
 /**@}*/
 
 /* ------------------------------------------------------------------------------------------ */
-/** @name Particle size distributions (DESIGN.md section 3; paper section 2.2.1, Eqs. 3-4)      */
+/** @name Particle size distributions (docs/method.md#psd; paper section 2.2.1, Eqs. 3-4)      */
 /* ------------------------------------------------------------------------------------------ */
 /**@{*/
 
@@ -412,7 +412,7 @@ typedef struct pb_psd_s pb_psd;
 
 /**
  * Discretise a Gaussian distribution of diameters into @p n_fractions equal bins, the paper's
- * way (DESIGN.md section 3, which corrects the typos of the paper's Eqs. 3-4): the bins span
+ * way (docs/method.md#psd, which corrects the typos of the paper's Eqs. 3-4): the bins span
  * d_mean +- 4 sigma; bin i (0-based) has edges z_lo = -4 + 8i/n_f, z_hi = -4 + 8(i+1)/n_f (in
  * units of sigma), diameter d_mean + sigma (z_lo + z_hi)/2, and probability
  * Phi(z_hi) - Phi(z_lo) with Phi the standard normal CDF.
@@ -503,7 +503,7 @@ PB_API pb_status pb_psd_get_counts(const pb_psd* psd, int64_t capacity, double* 
 /**@}*/
 
 /* ------------------------------------------------------------------------------------------ */
-/** @name Direct properties (DESIGN.md section 4; paper Table 1, Eqs. 7-10, section 3.2)        */
+/** @name Direct properties (docs/method.md#direct-properties; paper Table 1, Eqs. 7-10, section 3.2)        */
 /* ------------------------------------------------------------------------------------------ */
 /**@{*/
 
@@ -534,7 +534,7 @@ PB_API const char* pb_direct_property_unit(int32_t index);
 /**@}*/
 
 /* ------------------------------------------------------------------------------------------ */
-/** @name Approximation functions (DESIGN.md section 8; paper section 2.2.4, Table 2)          */
+/** @name Approximation functions (docs/method.md#fitting; paper section 2.2.4, Table 2)          */
 /* ------------------------------------------------------------------------------------------ */
 /**@{*/
 
@@ -569,7 +569,7 @@ PB_API void pb_fit_destroy(pb_fit* fit);
 
 /**
  * The model selected by AIC: the smallest AIC, where models within 2 of it tie and the tie goes
- * to fewer parameters, then to the lower model number (DESIGN.md section 8).
+ * to fewer parameters, then to the lower model number (docs/method.md#fitting).
  * @return ::PB_ERR_NOT_CONVERGED if no selected model was fitted successfully
  */
 PB_API pb_status pb_fit_best(const pb_fit* fit, int32_t* model);
@@ -657,7 +657,7 @@ PB_API pb_status pb_sensitivity(double x_base, double y_base, int64_t n, const d
 /**@}*/
 
 /* ------------------------------------------------------------------------------------------ */
-/** @name Closures (DESIGN.md section 9; paper Eq. 1)                                          */
+/** @name Closures (docs/method.md#closures; paper Eq. 1)                                          */
 /* ------------------------------------------------------------------------------------------ */
 /**@{*/
 
@@ -719,7 +719,7 @@ PB_API pb_status pb_closure_for_distribution(const pb_psd* psd, int32_t law, dou
 
 /**
  * pb_closure_for_distribution() for a Gaussian given by its mean @p d_mean [m] and standard
- * deviation @p sigma [m] (0 <= sigma < d_mean/4), discretised as DESIGN.md section 3 with 101
+ * deviation @p sigma [m] (0 <= sigma < d_mean/4), discretised as docs/method.md#psd with 101
  * bins and real-valued (unrounded) counts, so the result is a smooth function of sigma: what a
  * solver calls whenever a zone's distribution changes. No handle to manage; thread-safe.
  */
@@ -734,7 +734,7 @@ PB_API const char* pb_closure_value_key(int32_t index);
 /** SI unit of a closure value, e.g. "1/m^2"; NULL if out of range. */
 PB_API const char* pb_closure_value_unit(int32_t index);
 
-/** Number of tortuosity-porosity correlations available (paper Fig. 19; DESIGN.md section 9). */
+/** Number of tortuosity-porosity correlations available (paper Fig. 19; docs/method.md#correlations). */
 PB_API int32_t pb_tortuosity_correlation_count(void);
 
 /**
@@ -764,7 +764,7 @@ PB_API pb_status pb_tortuosity_correlation_eval_with(const char* key, double por
 /**@}*/
 
 /* ------------------------------------------------------------------------------------------ */
-/** @name Beds (DESIGN.md section 5; paper section 3.4)                                        */
+/** @name Beds (docs/method.md#indirect-properties; paper section 3.4)                                        */
 /* ------------------------------------------------------------------------------------------ */
 /**@{*/
 
@@ -852,7 +852,7 @@ PB_API const char* pb_bed_property_unit(int32_t index);
 /**@}*/
 
 /* ------------------------------------------------------------------------------------------ */
-/** @name Radius Expansion Method (DESIGN.md section 6; paper sections 2.2.2, 3.3)             */
+/** @name Radius Expansion Method (docs/method.md#rem; paper sections 2.2.2, 3.3)             */
 /* ------------------------------------------------------------------------------------------ */
 /**@{*/
 
@@ -921,7 +921,7 @@ PB_API const char* pb_rem_report_key(int32_t index);
 /**@}*/
 
 /* ------------------------------------------------------------------------------------------ */
-/** @name Geometric tortuosity: Path Tracking Method, Regular Grid Method (DESIGN.md section 7) */
+/** @name Geometric tortuosity: Path Tracking Method, Regular Grid Method (docs/method.md#ptm-rules) */
 /* ------------------------------------------------------------------------------------------ */
 /**@{*/
 
@@ -1093,7 +1093,7 @@ PB_API const char* pb_ptm_summary_unit(int32_t index);
 /**@}*/
 
 /* ------------------------------------------------------------------------------------------ */
-/** @name Pore network: permeability and shortest-path tortuosity (DESIGN.md section 14)      */
+/** @name Pore network: permeability and shortest-path tortuosity (docs/method.md#pore-network)      */
 /* ------------------------------------------------------------------------------------------ */
 /**@{*/
 
@@ -1143,7 +1143,7 @@ PB_API const char* pb_pore_option_key(int32_t index);
 typedef struct pb_pore_result_s pb_pore_result;
 
 /**
- * Permeability of a bed from its pore network (DESIGN.md section 14): pores are the tetrahedra
+ * Permeability of a bed from its pore network (docs/method.md#pore-network): pores are the tetrahedra
  * of the regular triangulation of the spheres and of the six box walls (virtual spheres of
  * infinite radius: planes), throats their shared facets, conductance g = A_f R_h^2 / (2 mu L_ij);
  * pressures 1 and 0 are imposed in the pores on the inlet and outlet walls normal to @p axis,
