@@ -26,6 +26,7 @@ add_executable(porebed_cli
   study/study_report.cpp
   study/svg_plot.cpp
   study/report_closure_check.cpp
+  study/report_tau_verdict.cpp
   # the core's atomic file writer, compiled in: the CLI writes its study files the same way
   ${PROJECT_SOURCE_DIR}/lib/util/atomic_file.cpp
 )

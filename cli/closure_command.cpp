@@ -108,6 +108,26 @@ void print_json(nlohmann::json out, const ClosureOptions& o) {
   std::cout << out.dump(2) << "\n";
 }
 
+std::string format_tau(double tau) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", tau);
+  return text;
+}
+
+// Which tortuosity the law used, said with every closure (docs/method.md#tortuosity-decision):
+// only the paper's literal Kozeny-Carman takes tau; from a model it is the model's tau(sigma),
+// the PTM whole-bed mean tau of the model's rule set (the paper's measure), never tau_core.
+std::string tau_source(int32_t law, const ClosureOptions& o, const pb_phi_model* model) {
+  if (law != PB_LAW_KOZENY_CARMAN_PAPER) return "none (this law takes no tortuosity)";
+  if (model != nullptr) {
+    const std::string variant = pb_phi_model_text(model, PB_PHI_FIELD_PTM_VARIANT);
+    return "the model's tau(sigma): the PTM whole-bed mean tau of rule set " +
+           (variant.empty() ? std::string("(not recorded)") : variant) + ", the paper's measure";
+  }
+  if (o.tau > 0) return "--tau " + format_tau(o.tau) + " (given)";
+  return "the paper's Eq. 20 at this sigma (PTM whole-bed mean tau, rule set S0)";
+}
+
 void print_table(const std::vector<double>& v) {
   for (int32_t i = 0; i < PB_CLOSURE_COUNT; ++i)
     std::printf("  %-18s = %-14.8g %s\n", pb_closure_value_key(i), v[static_cast<std::size_t>(i)],
@@ -137,19 +157,23 @@ void run_without_model(const ClosureOptions& o, int32_t law) {
     char comment[160];
     std::snprintf(comment, sizeof comment, "porebed %s: %s, porosity %g, d32 %.8g m", pb_version_string(),
                   o.law.c_str(), o.porosity, v[PB_CLOSURE_D32]);
+    const std::string tau_line = "tau: " + tau_source(law, o, nullptr);
     if (!o.out.empty()) {
-      write_porosity_properties(o.out, comment, entry);
+      write_porosity_properties(o.out, std::string(comment) + "\n" + tau_line, entry);
     } else {
-      std::cout << "// " << comment << "\n" << entry;
+      std::cout << "// " << comment << "\n// " << tau_line << "\n" << entry;
     }
     return;
   }
   if (o.json) {
-    print_json(values_json(v), o);
+    nlohmann::json out = values_json(v);
+    out["tau_source"] = tau_source(law, o, nullptr);
+    print_json(out, o);
     return;
   }
   std::printf("porebed closure: %s, porosity %.6g, d32 = %.6g mm\n", o.law.c_str(), o.porosity,
               v[PB_CLOSURE_D32] * 1e3);
+  std::printf("  tau: %s\n", tau_source(law, o, nullptr).c_str());
   print_table(v);
   std::printf("  (pressure gradient and Reynolds number for mu = %g Pa s, rho = %g kg/m^3, v = %g m/s)\n",
               o.mu, o.rho, o.velocity);
@@ -191,7 +215,8 @@ void run_with_model(const ClosureOptions& o, int32_t law) {
   const std::string label = phi_model_label(model.get());
   if (o.openfoam) {
     std::string entries, comment = "porebed " + std::string(pb_version_string()) + ": law " + o.law +
-                                   " from the Phi model " + label + ", d_mean " + std::to_string(d_mean) + " m";
+                                   " from the Phi model " + label + ", d_mean " + std::to_string(d_mean) + " m" +
+                                   "\ntau: " + tau_source(law, o, model.get());
     for (const Zone& z : zones) {
       // With --zones each entry is named after its cell zone; a single --sigma keeps --zone/--cell-zone.
       entries += openfoam_entry(z.values, z.name, o.zones.empty() ? o.cell_zone : z.name);
@@ -228,11 +253,13 @@ void run_with_model(const ClosureOptions& o, int32_t law) {
     out["model"] = pb_phi_model_text(model.get(), PB_PHI_FIELD_NAME);
     out["model_origin"] = pb_phi_model_text(model.get(), PB_PHI_FIELD_ORIGIN);
     out["d_mean"] = d_mean;
+    out["tau_source"] = tau_source(law, o, model.get());
     print_json(out, o);
     return;
   }
   std::printf("porebed closure: %s from the Phi model %s at d_mean = %.6g mm\n", o.law.c_str(), label.c_str(),
               d_mean * 1e3);
+  std::printf("  tau: %s\n", tau_source(law, o, model.get()).c_str());
   for (const Zone& z : zones) {
     std::printf("zone %s: sigma = %.6g mm (sigma/d_mean = %.6g)%s\n", z.name.c_str(), z.sigma * 1e3, z.sigma / d_mean,
                 z.extrapolated ? "  EXTRAPOLATED beyond the fitted range" : "");

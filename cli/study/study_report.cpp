@@ -27,6 +27,7 @@
 #include "porebed/porebed.h"
 #include "study/paper_values.h"
 #include "study/report_closure_check.h"
+#include "study/report_tau_verdict.h"
 #include "study/study_config.h"
 #include "study/svg_plot.h"
 #include "util/atomic_file.h"
@@ -818,6 +819,28 @@ std::string main_set(const Context& c) {
     if (s.name == "A") return "A";
   if (!c.sets.empty()) return c.sets.front().name;
   return c.beds.empty() ? "" : c.beds.front().set;
+}
+
+// The plain statement on the two tau measures and their trends (report_tau_verdict.h).
+std::string tau_verdict_paragraph(const Context& c) {
+  const TextTable& t = c.results;
+  tau_verdict::Input in;
+  in.set = main_set(c);
+  in.ptm_variant = c.study.ptm_variant;
+  const int set_col = t.require("set"), s_col = t.require("sigma_mm"), mean_col = t.require("tau_mean"),
+            core_col = t.require("tau_core_mean");
+  for (std::size_t r : rows_where_set(t, set_col, in.set)) {
+    in.sigma_mm.push_back(t.number(r, s_col));
+    in.tau_mean.push_back(t.number(r, mean_col));
+    in.tau_core.push_back(t.number(r, core_col));
+  }
+  in.paper_at_min = in.paper_at_max = kNaN;
+  const paper::Function* eq20 = paper::function_for("tau");
+  if (eq20 && !in.sigma_mm.empty()) {
+    in.paper_at_min = paper::evaluate(eq20->model, eq20->params, min_of(in.sigma_mm));
+    in.paper_at_max = paper::evaluate(eq20->model, eq20->params, max_of(in.sigma_mm));
+  }
+  return tau_verdict::paragraph(in);
 }
 
 long long first_seed(const Context& c, const std::string& set) {
@@ -1829,7 +1852,7 @@ std::string build_html(const Context& c) {
   h += tau_figure(c, "tau_core", "tau_core_mean", "fig-tau-core");
   const closure_check::Input closure_data = closure_input(c);
   h += closure_check::tau_shortest_figure(closure_data);
-  h += "</div><div class=\"figs\">" + correlation_figure(c) + "</div></section>\n";
+  h += "</div>" + tau_verdict_paragraph(c) + "<div class=\"figs\">" + correlation_figure(c) + "</div></section>\n";
 
   h += "<section id=\"sec-fits\"><h2>4. Fitted functions (paper Eqs. 11\u201320 and Table 3)</h2>";
   h += fits_table(

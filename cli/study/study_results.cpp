@@ -87,9 +87,12 @@ std::string closure_rows(const StudyConfig& c, const SetFits& s) {
         pb_closure_coefficients(law, phi, 6 / s0, std::max(1.0, tau), &A, &B);
       }
       if (A > 0) pb_closure_pressure_gradient(A, B, c.mu, c.rho, c.velocity, &gradient);
+      // Which tau the law used: only the paper's literal Kozeny-Carman takes one, and it is the fitted
+      // whole-bed mean of the study's PTM rule set (tau_mean, the paper's measure), never tau_core.
+      const std::string tau_measure = law == PB_LAW_KOZENY_CARMAN_PAPER ? c.ptm_variant + " tau_mean" : "none";
       rows += s.set + "," + number(x) + "," + number(phi) + "," + number(s0) + "," + number(tau) + "," + law_name +
               "," + number(A) + "," + number(B) + "," + number(A > 0 ? 1 / A : kNaN) + "," + number(A) + "," +
-              number(2 * B) + "," + number(gradient) + "\n";
+              number(2 * B) + "," + number(gradient) + "," + tau_measure + "\n";
     }
   }
   return rows;
@@ -124,7 +127,7 @@ void write_study_results(const StudyConfig& c, const std::vector<BedSpec>& beds,
   const std::vector<SetFits> sets = fit_study_sets(c, records);
   nlohmann::json fits = {{"x", "sigma_mm"}, {"sets", nlohmann::json::object()}};
   std::string sensitivity = "set,quantity,model,sigma_base_mm,sigma_mm,indicator\n";
-  std::string closures = "set,sigma_mm,porosity,S0_carman,tau,law,A,B,K,d,f,pressure_gradient\n";
+  std::string closures = "set,sigma_mm,porosity,S0_carman,tau,law,A,B,K,d,f,pressure_gradient,tau_measure\n";
   for (const SetFits& s : sets) {
     fits["sets"][s.set] = s.json;
     sensitivity += sensitivity_rows(c, s);

@@ -88,6 +88,13 @@ class ClosureCommand(unittest.TestCase):
                              "--sigma", "0.6mm", "--json").stdout)
         self.assertGreater(out["d32"], 6.072e-3)
         self.assertAlmostEqual(out["tau"], 1.208 + 0.006 * 2.718281828459045 ** (1.54 * 0.6), places=12)
+        self.assertIn("Eq. 20", out["tau_source"])  # every closure says which tau it used
+        given = json.loads(run("closure", "--law", "kozeny-carman-paper", "--diameter", "6mm", "--tau", "1.3",
+                               "--json").stdout)
+        self.assertEqual(given["tau_source"], "--tau 1.3 (given)")
+        ergun = json.loads(run("closure", "--diameter", "6mm", "--json").stdout)
+        self.assertTrue(ergun["tau_source"].startswith("none"), ergun["tau_source"])
+        self.assertIn("tau: none", run("closure", "--diameter", "6mm").stdout)
 
     def test_bad_input(self):
         for args, word in [(["--porosity", "1.5", "--diameter", "6mm"], "porosity"),

@@ -94,6 +94,11 @@ class ClosureWithModel(unittest.TestCase):
         self.assertFalse(out["extrapolated"])
         r = run("closure", "--model", "paper-A", "--sigma", "0.6mm", "--law", "kozeny-carman-paper", "--json")
         self.assertAlmostEqual(json.loads(r.stdout)["tau"], tau_eq20(0.6), places=12)
+        # The closure says which tau it took: the model's whole-bed mean of its PTM rule set (the
+        # paper's PathFinder program for paper-A).
+        source = json.loads(r.stdout)["tau_source"]
+        self.assertTrue(source.startswith("the model's tau(sigma): the PTM whole-bed mean tau of rule set PathFinder"), source)
+        self.assertTrue(out["tau_source"].startswith("none"), out["tau_source"])
 
     def test_zones_write_an_openfoam_dictionary(self):
         with tempfile.TemporaryDirectory() as tmp:

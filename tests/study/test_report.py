@@ -37,7 +37,7 @@ FIGURES = {
 TABLES = {"tab-fits": None, "tab-direct": "Table 3", "tab-table4": "Table 4", "tab-sensitivity": "Table 5",
           "tab-porosity": None, "tab-correlations": None, "tab-closures": None, "tab-closure-check": None}
 SECTIONS = ["summary", "sec-psd", "sec-indirect", "sec-tau", "sec-fits", "sec-table4", "sec-sensitivity",
-            "sec-closures", "sec-closure-check", "closure-verdict", "sec-aic", "tab-aic"]
+            "sec-closures", "sec-closure-check", "closure-verdict", "tau-verdict", "sec-aic", "tab-aic"]
 # The closures of the closure check (results.csv K_over_<key>) and their names in the report.
 CLOSURES = {"ergun": "Ergun (150)", "kozeny_carman": "Kozeny\u2013Carman (180)",
             "kozeny_carman_paper": "paper's Kozeny\u2013Carman"}
@@ -286,6 +286,40 @@ class Report(unittest.TestCase):
         self.assertIn(CLOSURES[best], starred[0].all_text())
         self.assertIn(CLOSURES[best], verdict.split("predicts")[0], "the verdict names the best closure")
         self.assertIn("%.3g" % rms[best], verdict.replace("\u2212", "-"))
+
+    def test_tau_verdict(self):
+        """Section 3 says plainly which two tau measures porebed reports, that the paper's rise of tau
+        with sigma is not an acceptance criterion, and how each measure changes over the run's beds:
+        the change of a least-squares line over the sigma range, +- two standard errors."""
+        import csv
+        import math
+        with open(os.path.join(self.dir, "results.csv")) as f:
+            rows = list(csv.DictReader(f))
+        main = "A" if any(r["set"] == "A" for r in rows) else rows[0]["set"]
+        rows = [r for r in rows if r["set"] == main]
+        self.assertIn(self.by_id["tau-verdict"][0], list(self.by_id["sec-tau"][0].iter()))
+        text = re.search(r'<p id="tau-verdict">(.*?)</p>', self.html, re.S).group(1)
+        text = html.unescape(re.sub(r"<[^>]+>", "", text))
+        self.assertIn("is not an acceptance criterion", text)
+        self.assertIn("Neither measure is chosen because of its trend", text)
+        for name, column in [("\u03c4\u0304", "tau_mean"), ("\u03c4core", "tau_core_mean")]:
+            pairs = [(float(r["sigma_mm"]), float(r[column])) for r in rows if math.isfinite(float(r[column]))]
+            x = [p[0] for p in pairs]
+            y = [p[1] for p in pairs]
+            mx, my = sum(x) / len(x), sum(y) / len(y)
+            sxx = sum((a - mx) ** 2 for a in x)
+            slope = sum((a - mx) * (b - my) for a, b in zip(x, y)) / sxx
+            said = re.search(re.escape(name) + r" changes by ([+-][0-9.]+)(?: \u00b1 ([0-9.]+))?: it ([a-z ]+)",
+                             text)
+            self.assertIsNotNone(said, (name, text))
+            span = max(x) - min(x)
+            self.assertAlmostEqual(float(said.group(1)), slope * span, delta=6e-5)
+            if len(x) >= 3:
+                ssr = sum((b - my - slope * (a - mx)) ** 2 for a, b in zip(x, y))
+                se = math.sqrt(ssr / (len(x) - 2) / sxx)
+                self.assertAlmostEqual(float(said.group(2)), 2 * se * span, delta=6e-5)
+                word = "rises" if slope > 2 * se else "falls" if slope < -2 * se else "shows no trend"
+                self.assertTrue(said.group(3).startswith(word), (said.group(3), word))
 
     def test_chromium_renders_it(self):
         browser = chromium()

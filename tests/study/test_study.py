@@ -95,8 +95,12 @@ class Study(unittest.TestCase):
         for row in rows:
             self.assertAlmostEqual(float(row["direct_porosity"]), 0.45, places=12)
         with open(os.path.join(self.reference, "closures.csv")) as f:
-            laws = {r["law"] for r in csv.DictReader(f)}
+            closure_rows = list(csv.DictReader(f))
+        laws = {r["law"] for r in closure_rows}
         self.assertEqual(laws, {"kozeny_carman", "kozeny_carman_paper", "ergun", "network_ergun"})
+        # Each row says which tau its law used: S0's whole-bed mean for the one law that takes tau.
+        for r in closure_rows:
+            self.assertEqual(r["tau_measure"], "S0 tau_mean" if r["law"] == "kozeny_carman_paper" else "none", r)
         self.assertEqual(self.summary["beds"], 5)
 
     def test_closure_check(self):
