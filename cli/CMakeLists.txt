@@ -10,6 +10,8 @@ add_executable(porebed_cli
   phi_model_source.cpp
   openfoam_file.cpp
   bed_command.cpp
+  bed_convert_command.cpp
+  bed_file_options.cpp
   progress.cpp
   tortuosity_command.cpp
   permeability_command.cpp

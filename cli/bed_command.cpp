@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "bed_convert_command.h"
+#include "bed_file_options.h"
 #include "capi_call.h"
 #include "progress.h"
 #include "units.h"
@@ -66,10 +68,8 @@ void generate(const GenerateOptions& o) {
   if (status != PB_OK) throw std::runtime_error(message);
 }
 
-void props(const std::string& file, long long samples, bool json) {
-  pb_bed* raw = nullptr;
-  check(pb_bed_read_csv(file.c_str(), &raw));
-  BedPtr bed(raw);
+void props(const std::string& file, const BedFileOptions& read, long long samples, bool json) {
+  const BedPtr bed = read_bed_file(file, read).bed;
   std::vector<double> v(PB_BED_COUNT);
   check(pb_bed_properties(bed.get(), samples, 1, PB_BED_COUNT, v.data()));
   if (json) {
@@ -115,10 +115,14 @@ void add_bed_command(CLI::App& app) {
   auto samples = std::make_shared<long long>(1000000);
   auto json = std::make_shared<bool>(false);
   CLI::App* pr = bed->add_subcommand("props", "Indirect properties of a bed file (paper section 3.4)");
-  pr->add_option("file", *file, "bed CSV")->required();
+  auto read = std::make_shared<BedFileOptions>();
+  pr->add_option("file", *file, "bed file: porebed CSV, LAMMPS/LIGGGHTS dump or data, XYZR/XYZD, YADE text")->required();
+  add_bed_file_options(pr, *read);
   pr->add_option("--samples", *samples, "Monte Carlo points for the solid fraction")->capture_default_str();
   pr->add_flag("--json", *json, "print a JSON object");
-  pr->callback([file, samples, json] { props(*file, *samples, *json); });
+  pr->callback([file, read, samples, json] { props(*file, *read, *samples, *json); });
+
+  add_bed_convert_command(bed);
 }
 
 }  // namespace pb::cli

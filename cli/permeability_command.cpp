@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "bed_file_options.h"
 #include "capi_call.h"
 #include "progress.h"
 #include "units.h"
@@ -19,6 +20,7 @@ namespace {
 
 struct PermeabilityOptions {
   std::string file;
+  BedFileOptions bed_file;  // --format, --length-unit, --frame, --periodic
   std::string axis = "z";
   std::string tau_grid;  // NXxNY; empty: the library's default
   std::string margin;    // a length; empty: the library's default
@@ -72,9 +74,7 @@ PoreOptionsPtr make_options(const PermeabilityOptions& o) {
 void run(const PermeabilityOptions& o) {
   const int axis = axis_of(o.axis);
   PoreOptionsPtr options = make_options(o);
-  pb_bed* raw_bed = nullptr;
-  check(pb_bed_read_csv(o.file.c_str(), &raw_bed));
-  BedPtr bed(raw_bed);
+  BedPtr bed = read_bed_file(o.file, o.bed_file).bed;
 
   // Progress only on a terminal: a log or a pipe gets the result alone.
   const bool progress = !o.quiet && isatty(STDERR_FILENO) != 0;
@@ -118,7 +118,8 @@ void add_permeability_command(CLI::App& app) {
       "permeability",
       "Permeability of a bed file from its pore network (regular triangulation, Stokes flow in the throats) and "
       "the shortest-path tortuosity over it");
-  p->add_option("file", o->file, "bed CSV (x,y,z,r in metres) in a walled box")->required();
+  p->add_option("file", o->file, "bed file: porebed CSV (x,y,z,r in metres), LAMMPS/LIGGGHTS dump or data, XYZR/XYZD, YADE text in a walled box")->required();
+  add_bed_file_options(p, o->bed_file);
   p->add_option("--axis", o->axis, "flow direction: x, y or z")->capture_default_str();
   p->add_option("--tau-grid", o->tau_grid, "start cells NXxNY of the shortest-path tau map (0x0: none) [100x100]");
   p->add_option("--margin", o->margin, "start cells keep this far from the lateral walls (m or with a unit) [0]");

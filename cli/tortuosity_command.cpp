@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "bed_file_options.h"
 #include "capi_call.h"
 #include "progress.h"
 #include "units.h"
@@ -19,6 +20,7 @@ namespace {
 
 struct TortuosityOptions {
   std::string file;
+  BedFileOptions bed_file;  // --format, --length-unit, --frame, --periodic
   std::string grid = "100x100";
   std::string axis = "z";
   std::string variant = "S0";
@@ -71,9 +73,7 @@ void run(const TortuosityOptions& o) {
     check(pb_ptm_options_set(options.get(), key.c_str(), value));
   });
 
-  pb_bed* raw_bed = nullptr;
-  check(pb_bed_read_csv(o.file.c_str(), &raw_bed));
-  BedPtr bed(raw_bed);
+  BedPtr bed = read_bed_file(o.file, o.bed_file).bed;
   std::vector<double> summary(PB_PTM_SUMMARY_COUNT);
   pb_ptm_result* raw_result = nullptr;
   int last = -1;
@@ -119,7 +119,8 @@ void add_tortuosity_command(CLI::App& app) {
   auto o = std::make_shared<TortuosityOptions>();
   CLI::App* t = app.add_subcommand(
       "tortuosity", "Geometric tortuosity of a bed file: Path Tracking Method on a regular grid (paper section 3.5)");
-  t->add_option("file", o->file, "bed CSV (x,y,z,r in metres)")->required();
+  t->add_option("file", o->file, "bed file: porebed CSV (x,y,z,r in metres), LAMMPS/LIGGGHTS dump or data, XYZR/XYZD, YADE text")->required();
+  add_bed_file_options(t, o->bed_file);
   t->add_option("--grid", o->grid, "start points NXxNY")->capture_default_str();
   t->add_option("--axis", o->axis, "direction of the paths: x, y or z")->capture_default_str();
   t->add_option("--variant", o->variant, "rule set: S0, S2, S4 or V3 (docs/ptm.md)")->capture_default_str();

@@ -22,6 +22,11 @@ add_library(porebed_core STATIC
   bed/bed.cpp
   bed/bed_csv.cpp
   bed/bed_vtk.cpp
+  bed/bed_text_input.cpp
+  bed/bed_lammps_dump.cpp
+  bed/bed_lammps_data.cpp
+  bed/bed_xyzr.cpp
+  bed/bed_format.cpp
   props/indirect_properties.cpp
   props/sphere_neighbours.cpp
   props/solid_fraction.cpp

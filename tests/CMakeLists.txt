@@ -16,6 +16,7 @@ add_executable(porebed_unit_tests
   unit/test_openfoam_entry.cpp
   unit/test_tortuosity_correlations.cpp
   unit/test_bed_files.cpp
+  unit/test_bed_dem_files.cpp
   unit/test_indirect_properties.cpp
   unit/test_ptm.cpp
   unit/test_pore_network.cpp
@@ -39,6 +40,7 @@ add_executable(porebed_capi_tests
   capi/test_concurrency.cpp
   capi/test_phi_model_api.cpp
   capi/test_bad_input_matrix.cpp
+  capi/test_bed_file_api.cpp
 )
 target_link_libraries(porebed_capi_tests PRIVATE porebed GTest::gtest_main)
 target_compile_definitions(porebed_capi_tests PRIVATE

@@ -237,6 +237,13 @@ module porebed
   integer(c_int32_t), parameter, public :: PB_PHI_FIELD_PTM_VARIANT = 7
   integer(c_int32_t), parameter, public :: PB_PHI_FIELD_PORE_WALLS = 8
   integer(c_int32_t), parameter, public :: PB_PHI_FIELD_ORIGIN = 9
+  integer(c_int32_t), parameter, public :: PB_BED_FORMAT_AUTO = 0
+  integer(c_int32_t), parameter, public :: PB_BED_FORMAT_CSV = 1
+  integer(c_int32_t), parameter, public :: PB_BED_FORMAT_LAMMPS_DUMP = 2
+  integer(c_int32_t), parameter, public :: PB_BED_FORMAT_LAMMPS_DATA = 3
+  integer(c_int32_t), parameter, public :: PB_BED_FORMAT_XYZR = 4
+  integer(c_int32_t), parameter, public :: PB_BED_FORMAT_XYZD = 5
+  integer(c_int32_t), parameter, public :: PB_BED_FORMAT_YADE_TEXT = 6
   integer(c_int32_t), parameter, public :: PB_DIRECT_N_PARTICLES = 1
   integer(c_int32_t), parameter, public :: PB_DIRECT_VS = 2
   integer(c_int32_t), parameter, public :: PB_DIRECT_VP = 3
@@ -567,6 +574,7 @@ module porebed
   public :: pb_bed_create, pb_bed_create_from_arrays, pb_bed_create_from_distribution
   public :: pb_bed_destroy, pb_bed_info, pb_bed_get_centers, pb_bed_get_radii
   public :: pb_bed_read_csv, pb_bed_write_csv, pb_bed_write_vtk
+  public :: pb_bed_read, pb_bed_write, pb_bed_format_from_name
   public :: pb_bed_properties, pb_bed_diameter_histogram
   public :: pb_bed_property_count, pb_bed_property_key, pb_bed_property_unit
   public :: pb_progress_callback
@@ -1260,6 +1268,41 @@ module porebed
       character(kind=c_char), intent(in) :: path(*)
       integer(c_int32_t) :: status
     end function c_pb_bed_write_vtk
+
+    ! pb_status pb_bed_read(const char* path, int32_t format, double length_unit, int64_t frame,
+    !     int32_t flags, double* origin, pb_bed** out)
+    function c_pb_bed_read(path, format, length_unit, frame, flags, origin, out) &
+        bind(C, name="pb_bed_read") result(status)
+      import :: c_ptr, c_char, c_double, c_int32_t, c_int64_t
+      character(kind=c_char), intent(in) :: path(*)
+      integer(c_int32_t), value :: format, flags
+      real(c_double), value :: length_unit
+      integer(c_int64_t), value :: frame
+      real(c_double), intent(inout) :: origin(*)
+      type(c_ptr), intent(out) :: out
+      integer(c_int32_t) :: status
+    end function c_pb_bed_read
+
+    ! pb_status pb_bed_write(const pb_bed* bed, const char* path, int32_t format,
+    !     double length_unit, double density)
+    function c_pb_bed_write(bed, path, format, length_unit, density) &
+        bind(C, name="pb_bed_write") result(status)
+      import :: c_ptr, c_char, c_double, c_int32_t
+      type(c_ptr), value :: bed
+      character(kind=c_char), intent(in) :: path(*)
+      integer(c_int32_t), value :: format
+      real(c_double), value :: length_unit, density
+      integer(c_int32_t) :: status
+    end function c_pb_bed_write
+
+    ! pb_status pb_bed_format_from_name(const char* name, int32_t* format)
+    function c_pb_bed_format_from_name(name, format) bind(C, name="pb_bed_format_from_name") &
+        result(status)
+      import :: c_char, c_int32_t
+      character(kind=c_char), intent(in) :: name(*)
+      integer(c_int32_t), intent(out) :: format
+      integer(c_int32_t) :: status
+    end function c_pb_bed_format_from_name
 
     ! pb_status pb_bed_properties(const pb_bed* bed, int64_t samples, int64_t seed,
     !     int32_t capacity, double* values)
@@ -3434,6 +3477,84 @@ contains
 
     call write_to_path(c_pb_bed_write_vtk, bed%ptr, path, ierr)
   end subroutine pb_bed_write_vtk
+
+  !> Read a bed from a file of another DEM code, or porebed's own, in any `PB_BED_FORMAT_*`
+  !> (docs/bed-files.md): porebed CSV, LAMMPS/LIGGGHTS dump, LAMMPS data (atom_style sphere),
+  !> XYZR, XYZD, YADE text.
+  !> @param path         file name; trailing blanks are ignored
+  !> @param format       a `PB_BED_FORMAT_*`; `PB_BED_FORMAT_AUTO` takes it from the file name
+  !> @param length_unit  [m] metres per length unit of the file, finite and > 0 (1 for CSV)
+  !> @param frame        the frame of a dump: 0 the first, -1 the last; 0 or -1 otherwise
+  !> @param flags        `PB_BED_PERIODIC_X`/`_Y` for files that state no boundaries, else 0
+  !> @param bed          receives the new bed; unset on failure
+  !> @param ierr         `PB_OK`; `PB_ERR_IO`; `PB_ERR_PARSE` ("<path>:<line>: ...");
+  !>                     `PB_ERR_UNSUPPORTED` (triclinic or z-periodic box);
+  !>                     `PB_ERR_OUT_OF_RANGE` (format, length_unit, frame, flags);
+  !>                     `PB_ERR_INVALID_ARGUMENT` (no format from the name, periodic flags for
+  !>                     a file that states its boundaries, a path containing `c_null_char`:
+  !>                     checked here, message "")
+  !> @param origin       optional: [m] file coordinates of the container corner (0, 0, 0)
+  subroutine pb_bed_read(path, format, length_unit, frame, flags, bed, ierr, origin)
+    character(len=*), intent(in) :: path
+    integer(c_int32_t), intent(in) :: format, flags
+    real(c_double), intent(in) :: length_unit
+    integer(c_int64_t), intent(in) :: frame
+    type(pb_bed), intent(out) :: bed
+    integer(c_int32_t), intent(out) :: ierr
+    real(c_double), intent(out), optional :: origin(3)
+    type(c_ptr) :: handle
+    real(c_double) :: corner(3)
+
+    handle = c_null_ptr
+    corner = 0
+    if (index(path, c_null_char) > 0) then
+      call refuse(PB_ERR_INVALID_ARGUMENT, ierr)
+      return
+    end if
+    ierr = c_pb_bed_read(trim(path) // c_null_char, format, length_unit, frame, flags, corner, &
+                         handle)
+    if (ierr == PB_OK) then
+      bed%ptr = handle
+      if (present(origin)) origin = corner
+    end if
+  end subroutine pb_bed_read
+
+  !> Write a bed in a `PB_BED_FORMAT_*` with 17 significant digits, atomically; lengths are
+  !> written divided by `length_unit` [m per file unit] (1 for CSV), and `density` (> 0, in the
+  !> units of the LAMMPS input) for every atom of a LAMMPS data file.
+  !> @param ierr  `PB_OK`; `PB_ERR_NULL_POINTER` ("bed"); `PB_ERR_IO`; `PB_ERR_OUT_OF_RANGE`
+  !>              / `PB_ERR_INVALID_ARGUMENT` (format, length_unit, density, no format from
+  !>              the name; a path containing `c_null_char`: checked here, message "")
+  subroutine pb_bed_write(bed, path, format, length_unit, density, ierr)
+    type(pb_bed), intent(in) :: bed
+    character(len=*), intent(in) :: path
+    integer(c_int32_t), intent(in) :: format
+    real(c_double), intent(in) :: length_unit, density
+    integer(c_int32_t), intent(out) :: ierr
+
+    if (index(path, c_null_char) > 0) then
+      call refuse(PB_ERR_INVALID_ARGUMENT, ierr)
+      return
+    end if
+    ierr = c_pb_bed_write(bed%ptr, trim(path) // c_null_char, format, length_unit, density)
+  end subroutine pb_bed_write
+
+  !> The `PB_BED_FORMAT_*` a name means: a format key ("csv", "lammps-dump", "lammps-data",
+  !> "xyzr", "xyzd", "yade-text", "auto", or the aliases "dump", "data", ...) or a file name by
+  !> its extension. @param ierr `PB_OK`; `PB_ERR_INVALID_ARGUMENT` (no format; a name
+  !> containing `c_null_char`: checked here, message "")
+  subroutine pb_bed_format_from_name(name, format, ierr)
+    character(len=*), intent(in) :: name
+    integer(c_int32_t), intent(out) :: format
+    integer(c_int32_t), intent(out) :: ierr
+
+    format = PB_BED_FORMAT_AUTO
+    if (index(name, c_null_char) > 0) then
+      call refuse(PB_ERR_INVALID_ARGUMENT, ierr)
+      return
+    end if
+    ierr = c_pb_bed_format_from_name(trim(name) // c_null_char, format)
+  end subroutine pb_bed_format_from_name
 
   !> Indirect properties of a bed, measured from its spheres: `values(PB_BED_POROSITY_BOX)` is
   !> the porosity of the container, and so on for every `PB_BED_*` index (1-based; keys and

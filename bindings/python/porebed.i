@@ -86,6 +86,9 @@
 %apply int64_t* PB_OUTPUT { int64_t* n };
 %apply double* PB_OUTPUT { double* lx, double* ly, double* lz, double* value };
 %apply int32_t* PB_OUTPUT { int32_t* flags };
+/* pb_bed_format_from_name; pb_bed_read's origin (glue below) */
+%apply int32_t* PB_OUTPUT { int32_t* format };
+%apply double* PB_OUTPUT { double* origin_x, double* origin_y, double* origin_z };
 /* pb_ptm_result_info (pb_ptm_options_get uses double* value above) */
 %apply int32_t* PB_OUTPUT { int32_t* nx, int32_t* ny, int32_t* has_polylines };
 %apply int64_t* PB_OUTPUT { int64_t* traced_paths };
@@ -327,6 +330,8 @@
 %pb_glue(pb_py_bed_read_csv)
 %pb_glue(pb_py_bed_write_csv)
 %pb_glue(pb_py_bed_write_vtk)
+%pb_glue(pb_py_bed_read)
+%pb_glue(pb_py_bed_write)
 %pb_glue(pb_py_rem_run)
 %pb_glue(pb_py_tortuosity_grid)
 %pb_glue(pb_py_ptm_result_get_paths)
@@ -418,6 +423,7 @@
 %rename("%s") pb_bed_property_count;
 %rename("%s") pb_bed_property_key;
 %rename("%s") pb_bed_property_unit;
+%rename("%s") pb_bed_format_from_name;
 /* Radius Expansion Method */
 %rename("%s") pb_rem_options_create;
 %rename("%s") pb_rem_options_destroy;
@@ -495,6 +501,8 @@
 %rename(pb_bed_read_csv) pb_py_bed_read_csv;
 %rename(pb_bed_write_csv) pb_py_bed_write_csv;
 %rename(pb_bed_write_vtk) pb_py_bed_write_vtk;
+%rename(pb_bed_read) pb_py_bed_read;
+%rename(pb_bed_write) pb_py_bed_write;
 %rename(pb_rem_run) pb_py_rem_run;
 %rename(pb_tortuosity_grid) pb_py_tortuosity_grid;
 %rename(pb_ptm_result_get_paths) pb_py_ptm_result_get_paths;
@@ -809,6 +817,20 @@ status == PB_OK.";
 "pb_bed_write_csv(bed, path) -> status: write the bed as CSV (17 significant digits, a
 lossless round trip), atomically. path is a str, bytes or os.PathLike.";
 
+%feature("docstring") pb_py_bed_read
+"pb_bed_read(path, format, length_unit, frame, flags) -> (status, bed, origin_x, origin_y, origin_z)
+
+Read a bed in any pb_bed_format (PB_BED_FORMAT_AUTO: by the file name): porebed CSV, LAMMPS /
+LIGGGHTS dump (frame 0 first, -1 last), LAMMPS data, XYZR, XYZD, YADE text. length_unit is metres
+per length unit of the file (1 for CSV); flags the periodic sides of a file that states no
+boundaries. origin_* [m] are the file coordinates of the container corner (0, 0, 0). path is a
+str, bytes or os.PathLike (None is NULL). bed and origin_* are None unless status == PB_OK.";
+
+%feature("docstring") pb_py_bed_write
+"pb_bed_write(bed, path, format, length_unit, density) -> status: write the bed in a
+pb_bed_format with 17 significant digits, atomically; lengths are divided by length_unit (1 for
+CSV); density (> 0) is written for every atom of a LAMMPS data file.";
+
 %feature("docstring") pb_py_bed_write_vtk
 "pb_bed_write_vtk(bed, path) -> status: write the bed as legacy VTK PolyData (points with a
 'radius' array) for ParaView, atomically. path is a str, bytes or os.PathLike.";
@@ -861,6 +883,33 @@ pb_status pb_py_bed_write_csv(const pb_bed* bed, PyObject* path) {
   if (!pb_py_path(path, &bytes)) return PB_ERR_INVALID_ARGUMENT;
   Py_BEGIN_ALLOW_THREADS
   status = pb_bed_write_csv(bed, bytes != NULL ? PyBytes_AS_STRING(bytes) : NULL);
+  Py_END_ALLOW_THREADS
+  Py_XDECREF(bytes);
+  return status;
+}
+
+pb_status pb_py_bed_read(PyObject* path, int32_t format, double length_unit, int64_t frame, int32_t flags,
+                         pb_bed** out, double* origin_x, double* origin_y, double* origin_z) {
+  pb_status status;
+  PyObject* bytes;
+  double origin[3] = {0, 0, 0};
+  if (!pb_py_path(path, &bytes)) return PB_ERR_INVALID_ARGUMENT;
+  Py_BEGIN_ALLOW_THREADS
+  status = pb_bed_read(bytes != NULL ? PyBytes_AS_STRING(bytes) : NULL, format, length_unit, frame, flags, origin, out);
+  Py_END_ALLOW_THREADS
+  Py_XDECREF(bytes);
+  *origin_x = origin[0];
+  *origin_y = origin[1];
+  *origin_z = origin[2];
+  return status;
+}
+
+pb_status pb_py_bed_write(const pb_bed* bed, PyObject* path, int32_t format, double length_unit, double density) {
+  pb_status status;
+  PyObject* bytes;
+  if (!pb_py_path(path, &bytes)) return PB_ERR_INVALID_ARGUMENT;
+  Py_BEGIN_ALLOW_THREADS
+  status = pb_bed_write(bed, bytes != NULL ? PyBytes_AS_STRING(bytes) : NULL, format, length_unit, density);
   Py_END_ALLOW_THREADS
   Py_XDECREF(bytes);
   return status;

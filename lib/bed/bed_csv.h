@@ -1,4 +1,4 @@
-// The bed as CSV (DESIGN.md section 5): what porebed writes after generating a bed and reads back
+// The bed as CSV (docs/method.md#bed-files): what porebed writes after generating a bed and reads back
 // for analysis, and what users bring from their own DEM runs. SI units (metres).
 //
 //   # porebed bed v1
@@ -12,6 +12,7 @@
 #include <string>
 
 #include "bed/bed.h"
+#include "bed/bed_text_input.h"
 
 namespace pb {
 
@@ -20,15 +21,11 @@ namespace pb {
 // replaced atomically: a failure leaves the old file, if any, untouched (util/atomic_file.h).
 void write_bed_csv(const Bed& bed, const std::string& path);
 
-// What read_bed_csv found besides the spheres.
-struct BedCsvInfo {
-  // True when the file has no "# container" line: the container is then the bounding box of the
-  // sphere surfaces, with walls on all sides, and the spheres are shifted so that its lower
-  // corner is the origin (a Container always starts at 0).
-  bool container_inferred = false;
-  // File coordinates of the container corner (0, 0, 0): x_file = x + origin_x. Zero unless inferred.
-  double origin_x = 0, origin_y = 0, origin_z = 0;
-};
+// What read_bed_csv found besides the spheres (bed_text_input.h): whether the container was
+// inferred because the file has no "# container" line - it is then the bounding box of the
+// sphere surfaces, with walls on all sides, and the spheres are shifted so that its lower corner
+// is the origin (a Container always starts at 0) - and the file coordinates of that corner.
+using BedCsvInfo = BedFileInfo;
 
 // Reads a bed written by write_bed_csv or by hand: comment lines start with '#', blank lines and
 // CRLF line ends are allowed, the header "x,y,z,r" is matched ignoring case and spaces, and spaces

@@ -186,6 +186,7 @@ struct World {
   // Paths.
   std::string dir, folder, missing, not_a_bed, empty_file, bad_line;
   std::string out_csv, out_vtk, out_svg, missing_csv;
+  std::string dem_dump, dem_triclinic, dem_periodic_z, dem_data, out_dem;
   std::string model_file, model_truncated, model_newer, out_model;
 
   std::vector<double> scratch = std::vector<double>(4096, kPoison);
@@ -267,6 +268,19 @@ struct World {
     std::ofstream(empty_file).flush();
     bad_line = file("bad-line.csv");
     std::ofstream(bad_line) << "x,y,z,r\n0.001,0.002,0.003\n";
+    // Files of other DEM codes: a one-frame dump, the same box triclinic and periodic along z,
+    // and a data file.
+    const std::string frame = "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n1\nITEM: BOX BOUNDS ";
+    const std::string box = "0 1\n0 1\n0 1\nITEM: ATOMS id type x y z radius\n1 1 0.5 0.5 0.5 0.1\n";
+    dem_dump = file("bed.dump");
+    std::ofstream(dem_dump) << frame << "ff ff ff\n" << box;
+    dem_triclinic = file("triclinic.dump");
+    std::ofstream(dem_triclinic) << frame << "xy xz yz ff ff ff\n0 1 0\n0 1 0\n0 1 0\n";
+    dem_periodic_z = file("periodic-z.dump");
+    std::ofstream(dem_periodic_z) << frame << "pp pp pp\n" << box;
+    dem_data = file("bed.data");
+    std::ofstream(dem_data) << "t\n1 atoms\n0 1 xlo xhi\n0 1 ylo yhi\n0 1 zlo zhi\n\nAtoms # sphere\n\n1 1 0.2 1 0.5 0.5 0.5\n";
+    out_dem = file("out.dump");
     out_csv = file("out.csv");
     out_vtk = file("out.vtk");
     out_svg = file("out.svg");
@@ -384,7 +398,7 @@ struct World {
     bed_periodic = bed_empty = bed = nullptr, fit = nullptr, psd = nullptr;
     if (dir.empty()) return;
     for (const std::string& f : {not_a_bed, empty_file, bad_line, out_csv, out_vtk, out_svg, model_file, model_truncated,
-                                 model_newer, out_model})
+                                 model_newer, out_model, dem_dump, dem_triclinic, dem_periodic_z, dem_data, out_dem})
       std::remove(f.c_str());
     rmdir(folder.c_str());
     rmdir(dir.c_str());
@@ -1424,6 +1438,101 @@ std::vector<Case> build_table(World& w) {
   t.handle<const pb_bed>("pb_bed_write_vtk", "bed", "pb_bed", dead_bed,
                          [&w](const pb_bed* b) { return pb_bed_write_vtk(b, w.out_vtk.c_str()); });
   writer_rows("pb_bed_write_vtk", [&w](const char* p) { return pb_bed_write_vtk(w.bed, p); });
+
+  // Bed files of every format (pb_bed_read, pb_bed_write, pb_bed_format_from_name). A failed
+  // read leaves the origin untouched.
+  auto read_as = [](const char* path, int32_t format, double unit = 1, int64_t frame = -1, int32_t flags = 0) {
+    std::vector<double> origin(4, kPoison);
+    const pb_status st = bed_call([&](pb_bed** o) { return pb_bed_read(path, format, unit, frame, flags, origin.data(), o); });
+    if (st != PB_OK) EXPECT_TRUE(untouched(origin)) << "origin written by a failed call";
+    return st;
+  };
+  const char* dump = w.dem_dump.c_str();
+  t.add("pb_bed_read", "path = NULL", [=] { return read_as(nullptr, PB_BED_FORMAT_AUTO); }, PB_ERR_NULL_POINTER,
+        "path is NULL");
+  t.add("pb_bed_read", "out = NULL", [=] { return pb_bed_read(dump, PB_BED_FORMAT_AUTO, 1, -1, 0, nullptr, nullptr); },
+        PB_ERR_NULL_POINTER, "out is NULL");
+  t.add("pb_bed_read", "path = \"\" (auto)", [=] { return read_as("", PB_BED_FORMAT_AUTO); }, PB_ERR_INVALID_ARGUMENT,
+        "cannot tell the bed format of ''");
+  t.add("pb_bed_read", "path = \"\" (dump)", [=] { return read_as("", PB_BED_FORMAT_LAMMPS_DUMP); }, PB_ERR_IO,
+        "cannot open ''");
+  t.add("pb_bed_read", "path = a folder", [=, &w] { return read_as(w.folder.c_str(), PB_BED_FORMAT_LAMMPS_DUMP); },
+        PB_ERR_IO, "a-folder");
+  t.add("pb_bed_read", "path = a missing file", [=, &w] { return read_as(w.missing.c_str(), PB_BED_FORMAT_LAMMPS_DATA); },
+        PB_ERR_IO, "no/such/folder");
+  t.add("pb_bed_read", "a text file that is not a dump",
+        [=, &w] { return read_as(w.not_a_bed.c_str(), PB_BED_FORMAT_LAMMPS_DUMP); }, PB_ERR_PARSE,
+        "not-a-bed.txt:1:|expected an 'ITEM: ...' line");
+  t.add("pb_bed_read", "a text file that is not XYZR", [=, &w] { return read_as(w.not_a_bed.c_str(), PB_BED_FORMAT_XYZR); },
+        PB_ERR_PARSE, "not-a-bed.txt:1:|expected 4 values");
+  t.add("pb_bed_read", "an empty data file", [=, &w] { return read_as(w.empty_file.c_str(), PB_BED_FORMAT_LAMMPS_DATA); },
+        PB_ERR_PARSE, "empty.csv:1:|empty");
+  t.add("pb_bed_read", "a CSV line with 3 of 4 fields", [=, &w] { return read_as(w.bad_line.c_str(), PB_BED_FORMAT_AUTO); },
+        PB_ERR_PARSE, "bad-line.csv:2:");
+  t.add("pb_bed_read", "a triclinic dump", [=, &w] { return read_as(w.dem_triclinic.c_str(), PB_BED_FORMAT_AUTO, 1); },
+        PB_ERR_UNSUPPORTED, "triclinic.dump:5:|triclinic");
+  t.add("pb_bed_read", "a dump periodic along z", [=, &w] { return read_as(w.dem_periodic_z.c_str(), PB_BED_FORMAT_AUTO); },
+        PB_ERR_UNSUPPORTED, "periodic-z.dump:5:|periodic along z");
+  for (int32_t f : {-1, 7, kI32Min, kI32Max})
+    t.add("pb_bed_read", "format = " + std::to_string(f), [=] { return read_as(dump, f); }, PB_ERR_OUT_OF_RANGE,
+          "format = " + std::to_string(f) + " is out of range|pb_bed_format");
+  t.reals("pb_bed_read", "length_unit", [=](double u) { return read_as(dump, PB_BED_FORMAT_AUTO, u); }, {0.0, -1.0},
+          "> 0");
+  t.add("pb_bed_read", "length_unit = 0.001 for CSV", [=, &w] { return read_as(w.out_csv.c_str(), PB_BED_FORMAT_CSV, 1e-3); },
+        PB_ERR_OUT_OF_RANGE, "length_unit = 0.001 is out of range for a porebed CSV|metres");
+  t.add("pb_bed_read", "frame = 1 of a dump of 1 frame", [=] { return read_as(dump, PB_BED_FORMAT_AUTO, 1, 1); },
+        PB_ERR_PARSE, "bed.dump:10:|frame 1 was asked for, but the file has 1 frame");
+  t.add("pb_bed_read", "frame = -2 of a dump of 1 frame", [=] { return read_as(dump, PB_BED_FORMAT_AUTO, 1, -2); },
+        PB_ERR_PARSE, "frame -2 was asked for");
+  t.ints("pb_bed_read", "frame", [=](int64_t f) { return read_as(dump, PB_BED_FORMAT_AUTO, 1, f); }, {kI64Min}, "");
+  t.ints("pb_bed_read", "frame", [=, &w](int64_t f) { return read_as(w.dem_data.c_str(), PB_BED_FORMAT_AUTO, 1, f); },
+         {1, -2, kI64Max}, "one bed (frame 0 or -1)");
+  for (int32_t flags : {4, -1, kI32Min})
+    t.add("pb_bed_read", "flags = " + std::to_string(flags), [=] { return read_as(dump, PB_BED_FORMAT_AUTO, 1, -1, flags); },
+          PB_ERR_OUT_OF_RANGE, "flags = " + std::to_string(flags) + " is out of range|PB_BED_PERIODIC_X");
+  t.add("pb_bed_read", "flags = PB_BED_PERIODIC_X for a dump",
+        [=] { return read_as(dump, PB_BED_FORMAT_AUTO, 1, -1, PB_BED_PERIODIC_X); }, PB_ERR_INVALID_ARGUMENT,
+        "periodic flags apply to files that state no boundaries");
+  t.add("pb_bed_read", "a data file with periodic flags and no origin", [=, &w] {
+          pb_bed* b = nullptr;
+          const pb_status st = pb_bed_read(w.dem_data.c_str(), PB_BED_FORMAT_AUTO, 1, 0,
+                                           PB_BED_PERIODIC_X | PB_BED_PERIODIC_Y, nullptr, &b);
+          pb_bed_destroy(b);
+          return st;
+        }, PB_OK, "");
+
+  t.handle<const pb_bed>("pb_bed_write", "bed", "pb_bed", dead_bed, [&w](const pb_bed* b) {
+    return pb_bed_write(b, w.out_dem.c_str(), PB_BED_FORMAT_AUTO, 1, 2500);
+  });
+  writer_rows("pb_bed_write", [&w](const char* p) { return pb_bed_write(w.bed, p, PB_BED_FORMAT_CSV, 1, 2500); });
+  t.add("pb_bed_write", "auto with a name that tells no format",
+        [&w] { return pb_bed_write(w.bed, w.out_vtk.c_str(), PB_BED_FORMAT_AUTO, 1, 2500); }, PB_ERR_INVALID_ARGUMENT,
+        "cannot tell the bed format of|out.vtk");
+  for (int32_t f : {-1, 7, kI32Min})
+    t.add("pb_bed_write", "format = " + std::to_string(f),
+          [&w, f] { return pb_bed_write(w.bed, w.out_dem.c_str(), f, 1, 2500); }, PB_ERR_OUT_OF_RANGE,
+          "format = " + std::to_string(f) + " is out of range");
+  t.reals("pb_bed_write", "length_unit",
+          [&w](double u) { return pb_bed_write(w.bed, w.out_dem.c_str(), PB_BED_FORMAT_AUTO, u, 2500); }, {0.0, -2.0}, "> 0");
+  t.add("pb_bed_write", "length_unit = 0.001 for CSV",
+        [&w] { return pb_bed_write(w.bed, w.out_csv.c_str(), PB_BED_FORMAT_AUTO, 1e-3, 2500); }, PB_ERR_OUT_OF_RANGE,
+        "length_unit = 0.001 is out of range for a porebed CSV");
+  t.reals("pb_bed_write", "density",
+          [&w](double d) { return pb_bed_write(w.bed, w.out_dem.c_str(), PB_BED_FORMAT_LAMMPS_DATA, 1, d); },
+          {0.0, -2500.0}, "> 0");
+
+  auto format_of = [](const char* name, bool with_out = true) {
+    int32_t format = -7;
+    const pb_status st = pb_bed_format_from_name(name, with_out ? &format : nullptr);
+    if (st != PB_OK) EXPECT_EQ(format, -7) << "format written by a failed call";
+    return st;
+  };
+  t.add("pb_bed_format_from_name", "name = NULL", [=] { return format_of(nullptr); }, PB_ERR_NULL_POINTER, "name is NULL");
+  t.add("pb_bed_format_from_name", "format = NULL", [=] { return format_of("csv", false); }, PB_ERR_NULL_POINTER,
+        "format is NULL");
+  for (const char* name : {"", "bed.vtk", "lammps", "folder/", ".dump"})
+    t.add("pb_bed_format_from_name", std::string("name = '") + name + "'", [=] { return format_of(name); },
+          PB_ERR_INVALID_ARGUMENT, std::string("name = '") + name + "' names no bed format");
 
   auto props = [](const pb_bed* b, int64_t samples, int64_t seed, int32_t capacity = PB_BED_COUNT, bool with_values = true) {
     std::vector<double> out(PB_BED_COUNT + 1, kPoison);

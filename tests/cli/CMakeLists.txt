@@ -16,3 +16,9 @@ add_test(NAME pore_rem_beds
 set_tests_properties(pore_rem_beds PROPERTIES PROCESSORS 2 TIMEOUT 1500)
 add_test(NAME cli_model
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_model.py $<TARGET_FILE:porebed_cli>)
+add_test(NAME cli_bed_files
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_bed_files.py $<TARGET_FILE:porebed_cli>)
+# A bed packed by real LIGGGHTS (Debian package liggghts), read by porebed; skipped without it.
+add_test(NAME cli_liggghts_bed
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_liggghts_bed.py $<TARGET_FILE:porebed_cli>)
+set_tests_properties(cli_liggghts_bed PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)

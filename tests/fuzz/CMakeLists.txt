@@ -35,6 +35,9 @@ pb_fuzz_target(bed_csv)
 target_link_libraries(fuzz_bed_csv PRIVATE porebed)
 pb_fuzz_target(capi_arrays)
 target_link_libraries(fuzz_capi_arrays PRIVATE porebed)
+# The readers of LAMMPS / LIGGGHTS dumps and data files, through libporebed.
+pb_fuzz_target(lammps_dump)
+target_link_libraries(fuzz_lammps_dump PRIVATE porebed)
 
 # The study-file parser of the CLI, compiled in with the one CLI piece it uses.
 pb_fuzz_target(study_config

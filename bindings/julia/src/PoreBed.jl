@@ -63,6 +63,7 @@ export closure, closure_runtime, closure_value_count, closure_value_key, closure
 export tortuosity_correlations, tortuosity_correlation_count, tortuosity
 export CLOSURE_KEYS
 export Bed, bed_from_arrays, bed_from_distribution, read_bed_csv, write_csv, write_vtk
+export read_bed, write_bed, bed_format
 export nspheres, centers, radii, properties, diameter_histogram
 export bed_property_count, bed_property_key, bed_property_unit
 export BED_KEYS
@@ -190,6 +191,13 @@ const PB_PHI_FIELD_CONTAINER = Int32(6)
 const PB_PHI_FIELD_PTM_VARIANT = Int32(7)
 const PB_PHI_FIELD_PORE_WALLS = Int32(8)
 const PB_PHI_FIELD_ORIGIN = Int32(9)
+const PB_BED_FORMAT_AUTO = Int32(0)
+const PB_BED_FORMAT_CSV = Int32(1)
+const PB_BED_FORMAT_LAMMPS_DUMP = Int32(2)
+const PB_BED_FORMAT_LAMMPS_DATA = Int32(3)
+const PB_BED_FORMAT_XYZR = Int32(4)
+const PB_BED_FORMAT_XYZD = Int32(5)
+const PB_BED_FORMAT_YADE_TEXT = Int32(6)
 # Keys of pb_direct_properties() in output order (C index + 1).
 const DIRECT_KEYS = (:n_particles, :Vs, :Vp, :V, :lc, :porosity, :packing, :void_ratio, :Sp, :S0_kozeny, :S0_carman, :d32, :d_mean, :d_sd,)
 const PB_DIRECT_COUNT = 14
@@ -1690,6 +1698,90 @@ Returns `path`; `PB_ERR_IO` if it cannot be written.
 function write_vtk(b::Bed, path::AbstractString)
     p = _cstring_arg("write_vtk", "path", path)
     _check(@ccall libporebed.pb_bed_write_vtk(b::Ptr{Cvoid}, p::Cstring)::Int32)
+    return p
+end
+
+"""
+    bed_format(name) -> Int32
+
+The `PB_BED_FORMAT_*` value a name means: a format key (`:auto`, `:csv`, `"lammps-dump"`,
+`"lammps-data"`, `:xyzr`, `:xyzd`, `"yade-text"`, or the aliases `:dump`, `:data`, ...) or a file
+name by its extension (`.csv`, `.dump`, `.lammpstrj`, `.liggghts`, `.data`, `.lmp`, `.xyzr`,
+`.xyzd`, `.txt`). A name that tells no format gives `PB_ERR_INVALID_ARGUMENT`.
+"""
+function bed_format(name::Union{AbstractString,Symbol})
+    n = _cstring_arg("bed_format", "name", name)
+    format = Ref{Int32}(0)
+    _check(@ccall libporebed.pb_bed_format_from_name(n::Cstring, format::Ref{Int32})::Int32)
+    return format[]
+end
+
+_bed_format_arg(func, format::Integer) = _cint(Int32, func, "format", format)
+_bed_format_arg(func, format::Union{AbstractString,Symbol}) = bed_format(format)
+
+# The length unit: as given, or 1 for porebed's CSV (always metres). Every other format must be
+# given one: LAMMPS, LIGGGHTS and YADE files do not state their unit.
+function _length_unit_arg(func, format::Int32, path::String, length_unit)
+    length_unit === nothing || return Float64(length_unit)
+    resolved = format
+    if format == PB_BED_FORMAT_AUTO
+        r = Ref{Int32}(-1)
+        status = @ccall libporebed.pb_bed_format_from_name(path::Cstring, r::Ref{Int32})::Int32
+        resolved = status == PB_OK ? r[] : PB_BED_FORMAT_CSV  # C names the file it cannot tell
+    end
+    resolved == PB_BED_FORMAT_CSV && return 1.0
+    throw(PoreBedError(PB_ERR_INVALID_ARGUMENT,
+        "PoreBed.$func: length_unit is required for $path: LAMMPS, LIGGGHTS and YADE files do not " *
+        "state their length unit (e.g. length_unit = 1.0 for metres, 1e-3 for millimetres)"))
+end
+
+"""
+    read_bed(path; format = :auto, length_unit = nothing, frame = -1, periodic_x = false,
+             periodic_y = false, origin = nothing) -> Bed
+
+Read a bed from a file of another DEM code, or porebed's own (docs/bed-files.md): porebed CSV,
+LAMMPS/LIGGGHTS dump (`frame` 0 the first, -1 the last), LAMMPS data (atom_style sphere), XYZR,
+XYZD or YADE text; `format = :auto` takes it from the file name. `length_unit` is metres per
+length unit of the file, required for every format but CSV (always metres). `periodic_x` /
+`periodic_y` make the sides of a file that states no boundaries (data, XYZR without a container
+line) periodic. A 3-vector `origin` receives the file coordinates [m] of the container corner
+(0, 0, 0). Errors: `PB_ERR_PARSE` naming `path:line`, `PB_ERR_UNSUPPORTED` (triclinic or
+z-periodic box), `PB_ERR_IO`, `PB_ERR_OUT_OF_RANGE` / `PB_ERR_INVALID_ARGUMENT` for the options.
+"""
+function read_bed(path::AbstractString; format = :auto, length_unit = nothing, frame::Integer = -1,
+                  periodic_x::Bool = false, periodic_y::Bool = false,
+                  origin::Union{Nothing,AbstractVector{Float64}} = nothing)
+    p = _cstring_arg("read_bed", "path", path)
+    f = _bed_format_arg("read_bed", format)
+    unit = _length_unit_arg("read_bed", f, p, length_unit)
+    k = _cint(Int64, "read_bed", "frame", frame)
+    flags = Int32((periodic_x ? PB_BED_PERIODIC_X : 0) | (periodic_y ? PB_BED_PERIODIC_Y : 0))
+    origin === nothing || length(origin) == 3 || throw(PoreBedError(PB_ERR_INVALID_ARGUMENT,
+        "PoreBed.read_bed: origin has $(length(origin)) elements; it must have 3"))
+    corner = zeros(3)
+    out = Ref{Ptr{Cvoid}}(C_NULL)
+    status = @ccall libporebed.pb_bed_read(p::Cstring, f::Int32, unit::Float64, k::Int64, flags::Int32, corner::Ptr{Float64}, out::Ref{Ptr{Cvoid}})::Int32
+    _check(status)
+    origin === nothing || copyto!(origin, corner)
+    return Bed(out[])
+end
+
+"""
+    write_bed(bed::Bed, path; format = :auto, length_unit = nothing, density = 2500.0) -> String
+
+Write `bed` in any format of [`read_bed`](@ref) with 17 significant digits, atomically;
+`read_bed` with the same format and `length_unit = 1` gives the same bed back exactly (for LAMMPS
+data pass the periodic flags again). Lengths are written divided by `length_unit`, required for
+every format but CSV; `density` (> 0, in the units of the LAMMPS input: 2500 kg/m^3 with
+`units si`) is written for every atom of a LAMMPS data file. Returns `path`.
+"""
+function write_bed(b::Bed, path::AbstractString; format = :auto, length_unit = nothing,
+                   density::Real = 2500.0)
+    p = _cstring_arg("write_bed", "path", path)
+    f = _bed_format_arg("write_bed", format)
+    unit = _length_unit_arg("write_bed", f, p, length_unit)
+    rho = Float64(density)
+    _check(@ccall libporebed.pb_bed_write(b::Ptr{Cvoid}, p::Cstring, f::Int32, unit::Float64, rho::Float64)::Int32)
     return p
 end
 

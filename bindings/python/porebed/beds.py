@@ -17,7 +17,7 @@ import threading
 import numpy as _np
 
 from . import capi
-from ._common import (INT64, Error, OwnedHandle, array, check, integer, new_options, real,
+from ._common import (INT32, INT64, Error, OwnedHandle, array, check, integer, new_options, real,
                       read_options)
 from .distribution import Distribution
 
@@ -114,6 +114,44 @@ def _box(function, box):
 def _flags(periodic_x, periodic_y):
     return ((capi.PB_BED_PERIODIC_X if periodic_x else 0)
             | (capi.PB_BED_PERIODIC_Y if periodic_y else 0))
+
+
+def _bed_format(function, format):
+    """A PB_BED_FORMAT_* value from a format name ("auto", "csv", "lammps-dump", ...) or an int
+    (C judges its range)."""
+    if isinstance(format, str):
+        status, value = capi.pb_bed_format_from_name(format)
+        if status != capi.PB_OK or format.lower() not in _BED_FORMAT_NAMES:
+            raise Error(capi.PB_ERR_INVALID_ARGUMENT,
+                        "%s: format = %r is not a bed format; use one of %s"
+                        % (function, format, ", ".join(sorted(_BED_FORMAT_NAMES))))
+        return value
+    return integer(function, "format", format, INT32)
+
+
+def _length_unit(function, fmt, path, length_unit):
+    """The length unit as a float: given, or 1 for a porebed CSV (always metres); for any other
+    format it must be given, as those files do not state it."""
+    if length_unit is not None:
+        return real(function, "length_unit", length_unit)
+    resolved = fmt
+    if fmt == capi.PB_BED_FORMAT_AUTO:
+        name = os.fsdecode(path) if isinstance(path, bytes) else path
+        status, resolved = capi.pb_bed_format_from_name(name)
+        if status != capi.PB_OK:
+            resolved = None  # C names the file it cannot tell
+    if resolved in (capi.PB_BED_FORMAT_CSV, None):
+        return 1.0
+    raise Error(capi.PB_ERR_INVALID_ARGUMENT,
+                "%s: length_unit is required for %s: LAMMPS, LIGGGHTS and YADE files do not state "
+                "their length unit (give e.g. length_unit=1.0 for metres, 1e-3 for millimetres)"
+                % (function, path))
+
+
+# Format names accepted by Bed.read() / Bed.write() (pb_bed_format_from_name also takes file names).
+_BED_FORMAT_NAMES = frozenset(("auto", "csv", "lammps-dump", "lammps-data", "xyzr", "xyzd",
+                               "yade-text", "dump", "lammpstrj", "liggghts", "data", "lmp", "yade",
+                               "txt"))
 
 
 def _from_state(centers, radii, box, periodic_x, periodic_y):
@@ -246,6 +284,41 @@ class Bed(OwnedHandle):
         """
         return cls._adopt(*capi.pb_bed_read_csv(_path("pb_bed_read_csv", path)))
 
+    @classmethod
+    def read(cls, path, format="auto", length_unit=None, frame=-1, periodic_x=False,
+             periodic_y=False):
+        """Read a bed written by another DEM code, or by porebed (pb_bed_read; docs/bed-files.md).
+
+        Args:
+            path: the file (str, bytes or os.PathLike).
+            format: "auto" (by the file name: .csv, .dump / .lammpstrj / .liggghts, .data /
+                .lmp, .xyzr, .xyzd, .txt), "csv", "lammps-dump", "lammps-data", "xyzr", "xyzd",
+                "yade-text", or a PB_BED_FORMAT_* constant.
+            length_unit: metres per length unit of the file, e.g. 1.0 (LAMMPS `units si`) or
+                1e-3 (millimetres). Required for every format but CSV, which is always in metres:
+                LAMMPS, LIGGGHTS and YADE files do not state their unit.
+            frame: the frame of a dump, 0 the first, -1 the last (0 or -1 for other formats).
+            periodic_x, periodic_y: periodic sides of a file that states no boundaries (LAMMPS
+                data; XYZR / XYZD / YADE text without a "# container" line).
+
+        The returned Bed has `file_origin`, the file coordinates [m] of its container corner
+        (0, 0, 0): a dump's box is shifted so that its lower corner is the origin.
+
+        Raises Error: PB_ERR_INVALID_ARGUMENT for a missing length_unit or a name that tells no
+        format, PB_ERR_OUT_OF_RANGE for a bad length_unit, frame or format, PB_ERR_PARSE naming
+        file:line for a malformed file, PB_ERR_UNSUPPORTED for a triclinic or z-periodic dump box,
+        PB_ERR_IO if the file cannot be read.
+        """
+        f = "pb_bed_read"
+        p = _path(f, path)
+        fmt = _bed_format(f, format)
+        unit = _length_unit(f, fmt, p, length_unit)
+        status, bed, ox, oy, oz = capi.pb_bed_read(p, fmt, unit, integer(f, "frame", frame, INT64),
+                                                   _flags(periodic_x, periodic_y))
+        self = cls._adopt(status, bed)
+        self.file_origin = (ox, oy, oz)
+        return self
+
     # -- copies ------------------------------------------------------------------------------
 
     def _state(self):
@@ -353,6 +426,25 @@ class Bed(OwnedHandle):
         """Write the bed as legacy VTK PolyData (points with a "radius" array) for ParaView,
         atomically (pb_bed_write_vtk). path is a str, bytes or os.PathLike."""
         self._call(capi.pb_bed_write_vtk, _path("pb_bed_write_vtk", path))
+
+    def write(self, path, format="auto", length_unit=None, density=2500.0):
+        """Write the bed in any format of Bed.read() with 17 significant digits, atomically
+        (pb_bed_write): Bed.read() with the same format and length_unit=1 gives back the same
+        doubles and container (for LAMMPS data pass the periodic flags again).
+
+        Args:
+            path: the file (str, bytes or os.PathLike).
+            format: as in Bed.read(); "auto" takes it from the file name.
+            length_unit: metres per length unit of the file; every length is written divided by
+                it. Required for every format but CSV (always metres).
+            density: written for every atom of a LAMMPS data file, in the units of the LAMMPS
+                input (2500 kg/m^3, glass, with `units si`); finite and > 0.
+        """
+        f = "pb_bed_write"
+        p = _path(f, path)
+        fmt = _bed_format(f, format)
+        unit = _length_unit(f, fmt, p, length_unit)
+        self._call(capi.pb_bed_write, p, fmt, unit, real(f, "density", density))
 
     # -- the Radius Expansion Method ---------------------------------------------------------
 

@@ -193,7 +193,7 @@ typedef enum pb_phi_value_flag {
 typedef enum pb_phi_model_field {
   PB_PHI_FIELD_NAME = 0, /**< name of the model: the study's name, or the built-in's (paper-A) */
   PB_PHI_FIELD_DESCRIPTION = 1, /**< one line on what the model describes */
-  PB_PHI_FIELD_PRODUCER = 2, /**< what wrote it, e.g. porebed 0.4.0 */
+  PB_PHI_FIELD_PRODUCER = 2, /**< what wrote it, e.g. porebed 0.5.0 */
   PB_PHI_FIELD_SOURCE = 3, /**< what it was made from: the study description's file name, or the publication */
   PB_PHI_FIELD_SOURCE_SHA256 = 4, /**< SHA-256 of the source file (a study's study.json), 64 hex digits; empty if none */
   PB_PHI_FIELD_SET = 5, /**< the study set of the beds: A (REM k = 1e-4), B (k = 1e-3) or k<value> */
@@ -202,6 +202,17 @@ typedef enum pb_phi_model_field {
   PB_PHI_FIELD_PORE_WALLS = 8, /**< wall condition of the pore-network permeability K: slip or no-slip; empty if none */
   PB_PHI_FIELD_ORIGIN = 9, /**< where this handle came from: the path it was loaded from, builtin:<name>, or created (read-only) */
 } pb_phi_model_field;
+
+/** pb_bed_format values (capi/lists/constants.txt). */
+typedef enum pb_bed_format {
+  PB_BED_FORMAT_AUTO = 0, /**< by the file name: .csv, .dump/.lammpstrj/.liggghts, .data/.lmp, .xyzr, .xyzd, .txt, or the prefixes dump./data. */
+  PB_BED_FORMAT_CSV = 1, /**< porebed's CSV: x,y,z,r in metres, optional container line */
+  PB_BED_FORMAT_LAMMPS_DUMP = 2, /**< LAMMPS/LIGGGHTS text dump (dump custom/atom): frames of ITEM: sections, box bounds as the container */
+  PB_BED_FORMAT_LAMMPS_DATA = 3, /**< LAMMPS data file, atom_style sphere (id type diameter density x y z) */
+  PB_BED_FORMAT_XYZR = 4, /**< whitespace lines x y z r, '#' comments */
+  PB_BED_FORMAT_XYZD = 5, /**< whitespace lines x y z d (diameter), '#' comments */
+  PB_BED_FORMAT_YADE_TEXT = 6, /**< YADE ymport.text / export.text: x y z r lines, '#' comments */
+} pb_bed_format;
 
 /** Indices into the pb_direct_properties() output array (capi/lists/direct_properties.txt). */
 typedef enum pb_direct_property {
@@ -933,6 +944,60 @@ PB_API pb_status pb_bed_write_csv(const pb_bed* bed, const char* path);
 
 /** Write a bed as legacy VTK PolyData (points with a "radius" array) for ParaView; atomic. */
 PB_API pb_status pb_bed_write_vtk(const pb_bed* bed, const char* path);
+
+/**
+ * Read a bed written by another DEM code, or by porebed, in any ::pb_bed_format (docs/bed-files.md).
+ *
+ * @param path        the file
+ * @param format      a ::pb_bed_format; ::PB_BED_FORMAT_AUTO takes it from the file name (see
+ *                    pb_bed_format_from_name()), ::PB_ERR_INVALID_ARGUMENT if the name tells none
+ * @param length_unit [m] metres per length unit of the file, finite and > 0, applied to every
+ *                    length (box, coordinates, radii): 1 for a file in metres, 1e-3 for one in
+ *                    millimetres. Must be 1 for ::PB_BED_FORMAT_CSV (always in metres).
+ * @param frame       the frame of a LAMMPS/LIGGGHTS dump: 0 the first, -1 the last, -2 the one
+ *                    before...; 0 or -1 for the other formats (one bed per file)
+ * @param flags       ::pb_bed_flag bits: the periodic sides of a file that states no boundaries
+ *                    (LAMMPS data; XYZR/XYZD/YADE text without a "# container" line), else walls;
+ *                    must be 0 for CSV, dumps and files with a container line
+ *                    (::PB_ERR_INVALID_ARGUMENT)
+ * @param origin      optional (NULL or 3 doubles) [m]: the file coordinates of the container
+ *                    corner (0, 0, 0), x_file * length_unit = x + origin[0]; a dump's or data
+ *                    file's box is shifted so its lower corner is the origin, and a file without
+ *                    a container gets the bounding box of its sphere surfaces
+ * @param out         the new bed
+ *
+ * A dump's box bounds become the container: boundary p along x/y -> periodic, f/s/m -> walls;
+ * periodic z and triclinic boxes give ::PB_ERR_UNSUPPORTED. Malformed files give
+ * ::PB_ERR_PARSE naming file:line; unreadable ones ::PB_ERR_IO.
+ */
+PB_API pb_status pb_bed_read(const char* path, int32_t format, double length_unit, int64_t frame,
+                             int32_t flags, double* origin, pb_bed** out);
+
+/**
+ * Write a bed in a ::pb_bed_format with 17 significant digits, atomically: pb_bed_read() with the
+ * same format and length_unit = 1 (and, for LAMMPS data, the bed's periodic flags) returns the
+ * same doubles and container. Dumps get one frame with "ITEM: ATOMS id type x y z radius" and
+ * box bounds [0, l] with boundary pp/ff; data files atom_style sphere, atom type 1; XYZR/XYZD/YADE
+ * files a "# container" comment line.
+ *
+ * @param format      a ::pb_bed_format; ::PB_BED_FORMAT_AUTO takes it from the file name
+ * @param length_unit [m] metres per length unit of the file, finite and > 0 (every length is
+ *                    written divided by it); must be 1 for ::PB_BED_FORMAT_CSV
+ * @param density     density written for every atom of a LAMMPS data file, in the mass/length^3
+ *                    units of the LAMMPS input (e.g. 2500 kg/m^3 for glass with `units si`);
+ *                    finite and > 0 for every format
+ */
+PB_API pb_status pb_bed_write(const pb_bed* bed, const char* path, int32_t format, double length_unit,
+                              double density);
+
+/**
+ * The ::pb_bed_format a name means: a format key ("csv", "lammps-dump", "lammps-data", "xyzr",
+ * "xyzd", "yade-text", "auto"; aliases "dump", "lammpstrj", "liggghts", "data", "lmp", "yade",
+ * "txt"; case ignored), or else a file name by its extension (.csv, .dump, .lammpstrj,
+ * .liggghts, .data, .lmp, .xyzr, .xyzd, .txt) or LAMMPS prefix ("dump.", "data."). A name that
+ * tells no format gives ::PB_ERR_INVALID_ARGUMENT.
+ */
+PB_API pb_status pb_bed_format_from_name(const char* name, int32_t* format);
 
 /**
  * Indirect properties of a bed in ::pb_bed_property order (capacity >= PB_BED_COUNT): volumes,

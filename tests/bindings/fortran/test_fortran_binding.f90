@@ -2421,7 +2421,8 @@ contains
     real(c_double), allocatable :: after_r(:), edges(:), counts(:)
     real(c_double) :: empty_c(3, 0)
     integer(c_int64_t) :: n, n_back
-    integer(c_int32_t) :: flags, flags_back, i, run_status
+    integer(c_int32_t) :: flags, flags_back, i, run_status, k32
+    real(c_double) :: origin(3)
     character(len=:), allocatable :: path, vtk, key
     logical :: found_seed
     integer :: k
@@ -2610,6 +2611,26 @@ contains
       call check(ierr == PB_OK .and. all(after_c == centers), 'CSV round trip: centres differ')
       call pb_bed_get_radii(back, after_r, ierr)
       call check(ierr == PB_OK .and. all(after_r == radii), 'CSV round trip: radii differ')
+    end if
+    call pb_bed_destroy(back)
+    call remove_file(path)
+
+    ! --- the same through a LAMMPS dump (format by extension), in millimetres: the box read
+    !     back is the bed's, the spheres within rounding of the unit
+    path = tmp_path('bed.dump')
+    call pb_bed_write(goodbed, path, PB_BED_FORMAT_AUTO, 1.0e-3_c_double, 2500.0_c_double, ierr)
+    call check(ierr == PB_OK, 'pb_bed_write (dump): ' // pb_last_error_message())
+    call pb_bed_format_from_name(path, k32, ierr)
+    call check(ierr == PB_OK .and. k32 == PB_BED_FORMAT_LAMMPS_DUMP, 'pb_bed_format_from_name of bed.dump')
+    call pb_bed_read(path, k32, 1.0e-3_c_double, -1_c_int64_t, 0, back, ierr, origin)
+    call check(ierr == PB_OK, 'pb_bed_read (dump): ' // pb_last_error_message())
+    if (ierr == PB_OK) then
+      call pb_bed_info(back, n_back, blx, bly, blz, flags_back, ierr)
+      call check(ierr == PB_OK .and. n_back == n .and. abs(blx / lx - 1) < 1e-15_c_double .and. &
+                 abs(blz / lz - 1) < 1e-15_c_double .and. flags_back == flags, 'dump round trip: container')
+      call check(all(origin == 0), 'dump round trip: origin')
+      call pb_bed_get_radii(back, after_r, ierr)
+      call check(ierr == PB_OK .and. all(abs(after_r / radii - 1) < 1e-15_c_double), 'dump round trip: radii')
     end if
     call pb_bed_destroy(back)
     call remove_file(path)
@@ -4194,6 +4215,7 @@ contains
     character(len=:), allocatable :: path, dir
     character(len=1024) :: junk
     integer :: unit, k
+    integer(c_int32_t) :: k32
 
     if (.not. c_associated(goodbed%ptr) .or. .not. c_associated(goodopts%ptr)) then
       call check(.false., 'beds and REM: no good bed or options for the bad-input matrix')
@@ -4328,6 +4350,64 @@ contains
                         '/nonexistent/dir/bed.vtk')
     call pb_bed_read_csv('bed' // achar(0) // '.csv', badbed, ierr)
     call expect_refusal('CSV: NUL in the path', PB_ERR_INVALID_ARGUMENT)
+    ! bed files of other DEM codes (pb_bed_read, pb_bed_write, pb_bed_format_from_name)
+    path = tmp_path('malformed.dump')
+    open(newunit=unit, file=path, status='replace', action='write')
+    write(unit, '(a)') 'ITEM: TIMESTEP'
+    write(unit, '(a)') '0'
+    write(unit, '(a)') 'ITEM: NUMBER OF ATOMS'
+    write(unit, '(a)') '2'
+    write(unit, '(a)') 'ITEM: BOX BOUNDS pp ff ff'
+    write(unit, '(a)') '0 1'
+    write(unit, '(a)') '0 1'
+    write(unit, '(a)') '0 1'
+    write(unit, '(a)') 'ITEM: ATOMS id type x y z radius'
+    write(unit, '(a)') '1 1 0.5 0.5 0.5 0.1'
+    write(unit, '(a)') '2 1 0.5 0.5 0.5'
+    close(unit)
+    call pb_bed_read(path, PB_BED_FORMAT_AUTO, 1.0_c_double, -1_c_int64_t, 0, badbed, ierr)
+    call expect_failure('dump: a row short of a column', 'pb_bed_read', PB_ERR_PARSE, path // ':11:')
+    call pb_bed_read(path, PB_BED_FORMAT_AUTO, 0.0_c_double, -1_c_int64_t, 0, badbed, ierr)
+    call expect_failure('dump: length_unit 0', 'pb_bed_read', PB_ERR_OUT_OF_RANGE, 'length_unit')
+    call pb_bed_read(path, PB_BED_FORMAT_AUTO, nan, -1_c_int64_t, 0, badbed, ierr)
+    call expect_failure('dump: length_unit NaN', 'pb_bed_read', PB_ERR_INVALID_ARGUMENT, 'length_unit')
+    call pb_bed_read(path, 7, 1.0_c_double, -1_c_int64_t, 0, badbed, ierr)
+    call expect_failure('dump: format 7', 'pb_bed_read', PB_ERR_OUT_OF_RANGE, 'format')
+    call pb_bed_read(path, PB_BED_FORMAT_AUTO, 1.0_c_double, -1_c_int64_t, 4, badbed, ierr)
+    call expect_failure('dump: flags 4', 'pb_bed_read', PB_ERR_OUT_OF_RANGE, 'flags')
+    call pb_bed_read(path, PB_BED_FORMAT_AUTO, 1.0_c_double, -1_c_int64_t, PB_BED_PERIODIC_X, badbed, ierr)
+    call expect_failure('dump: periodic flags', 'pb_bed_read', PB_ERR_INVALID_ARGUMENT, 'periodic flags')
+    call remove_file(path)
+    call pb_bed_read(nowhere, PB_BED_FORMAT_LAMMPS_DATA, 1.0_c_double, -1_c_int64_t, 0, badbed, ierr)
+    call expect_failure('data: read a missing file', 'pb_bed_read', PB_ERR_IO, nowhere)
+    call pb_bed_read(nowhere, PB_BED_FORMAT_CSV, 1.0e-3_c_double, 0_c_int64_t, 0, badbed, ierr)
+    call expect_failure('CSV: length_unit 1e-3', 'pb_bed_read', PB_ERR_OUT_OF_RANGE, 'metres')
+    call pb_bed_read(nowhere, PB_BED_FORMAT_CSV, 1.0_c_double, 3_c_int64_t, 0, badbed, ierr)
+    call expect_failure('CSV: frame 3', 'pb_bed_read', PB_ERR_OUT_OF_RANGE, 'frame')
+    call pb_bed_read('bed' // achar(0) // '.dump', PB_BED_FORMAT_AUTO, 1.0_c_double, -1_c_int64_t, 0, &
+                     badbed, ierr)
+    call expect_refusal('dump: NUL in the path', PB_ERR_INVALID_ARGUMENT)
+    call pb_bed_write(goodbed, '/nonexistent/dir/bed.dump', PB_BED_FORMAT_AUTO, 1.0_c_double, &
+                      2500.0_c_double, ierr)
+    call expect_failure('dump: unwritable path', 'pb_bed_write', PB_ERR_IO, '/nonexistent/dir/bed.dump')
+    call pb_bed_write(goodbed, tmp_path('never.data'), PB_BED_FORMAT_AUTO, 1.0_c_double, &
+                      0.0_c_double, ierr)
+    call expect_failure('data: density 0', 'pb_bed_write', PB_ERR_OUT_OF_RANGE, 'density')
+    call pb_bed_write(goodbed, tmp_path('never.vtk'), PB_BED_FORMAT_AUTO, 1.0_c_double, &
+                      2500.0_c_double, ierr)
+    call expect_failure('write: no format from the name', 'pb_bed_write', PB_ERR_INVALID_ARGUMENT, &
+                        'cannot tell the bed format')
+    call pb_bed_write(unsetbed, tmp_path('never.dump'), PB_BED_FORMAT_AUTO, 1.0_c_double, &
+                      2500.0_c_double, ierr)
+    call expect_failure('dump: unset bed', 'pb_bed_write', PB_ERR_NULL_POINTER, 'bed')
+    call pb_bed_write(goodbed, 'bed' // achar(0) // '.dump', PB_BED_FORMAT_AUTO, 1.0_c_double, &
+                      2500.0_c_double, ierr)
+    call expect_refusal('write: NUL in the path', PB_ERR_INVALID_ARGUMENT)
+    call pb_bed_format_from_name('bed.vtk', k32, ierr)
+    call expect_failure('format of bed.vtk', 'pb_bed_format_from_name', PB_ERR_INVALID_ARGUMENT, &
+                        'names no bed format')
+    call pb_bed_format_from_name('a' // achar(0) // '.csv', k32, ierr)
+    call expect_refusal('format: NUL in the name', PB_ERR_INVALID_ARGUMENT)
 
     ! --- more REM options: negative, zero, Inf, out of range, empty key, unset options
     call pb_rem_options_set(goodopts, 'damping', -0.1_c_double, ierr)

@@ -375,6 +375,22 @@ function bad_input_cases(good::Distribution, closed::Distribution, good_fit::Fit
         ("csv: unwritable path", () -> write_csv(good_bed, "/nonexistent-dir/bed.csv"), IO_, "/nonexistent-dir/bed.csv"),
         ("vtk: unwritable path", () -> write_vtk(good_bed, "/nonexistent-dir/bed.vtk"), IO_, "/nonexistent-dir/bed.vtk"),
         ("csv: path with a NUL", () -> write_csv(good_bed, "bed\0.csv"), INV, "path"),
+        ("dump: length_unit missing", () -> read_bed(files.dump), INV, "length_unit is required"),
+        ("dump: length_unit = 0", () -> read_bed(files.dump; length_unit = 0), OOR, "length_unit"),
+        ("dump: length_unit NaN", () -> read_bed(files.dump; length_unit = NaN), INV, "length_unit"),
+        ("dump: frame 4 of 1", () -> read_bed(files.dump; length_unit = 1, frame = 4), PARSE, "frame 4"),
+        ("dump: frame beyond Int64", () -> read_bed(files.dump; length_unit = 1, frame = big(2)^70), OOR, "frame"),
+        ("dump: format 9", () -> read_bed(files.dump; format = 9, length_unit = 1), OOR, "format"),
+        ("dump: periodic flags", () -> read_bed(files.dump; length_unit = 1, periodic_x = true), INV, "periodic flags"),
+        ("dump: origin of 2", () -> read_bed(files.dump; length_unit = 1, origin = zeros(2)), INV, "origin"),
+        ("dump: missing file", () -> read_bed(files.missing * ".dump"; length_unit = 1), IO_, files.missing),
+        ("csv: length_unit 1e-3", () -> read_bed(files.malformed; length_unit = 1e-3), OOR, "metres"),
+        ("bed file: format name unknown", () -> bed_format("bed.vtk"), INV, "names no bed format"),
+        ("bed file: format name with a NUL", () -> bed_format("a\0.csv"), INV, "name"),
+        ("dump: write without length_unit", () -> write_bed(good_bed, "/nonexistent-dir/bed.dump"), INV, "length_unit is required"),
+        ("dump: unwritable path", () -> write_bed(good_bed, "/nonexistent-dir/bed.dump"; length_unit = 1), IO_, "/nonexistent-dir/bed.dump"),
+        ("data: density 0", () -> write_bed(good_bed, "/nonexistent-dir/bed.data"; length_unit = 1, density = 0), OOR, "density"),
+        ("write: unknown extension", () -> write_bed(good_bed, "/nonexistent-dir/bed.vtk"; length_unit = 1), INV, "cannot tell the bed format"),
         ("histogram: edges decreasing", () -> diameter_histogram(good_bed, [0.5, 0.3]), OOR, "edges[1]"),
         ("histogram: one edge", () -> diameter_histogram(good_bed, [0.5]), OOR, "n_edges = 1"),
         ("histogram: no edges", () -> diameter_histogram(good_bed, Float64[]), OOR, "n_edges = 0"),
@@ -916,8 +932,10 @@ function run_bad_input_matrix()
     files = (malformed = joinpath(dir, "malformed.csv"), missing = joinpath(dir, "none.csv"),
              unused = joinpath(dir, "unused.csv"), junk = joinpath(dir, "junk.bin"), dir = dir,
              missing_model = joinpath(dir, "none.json"), newer_model = joinpath(dir, "newer.json"),
-             no_setup_model = joinpath(dir, "no_setup.json"))
+             no_setup_model = joinpath(dir, "no_setup.json"), dump = joinpath(dir, "one.dump"))
     write(files.malformed, "x,y,z,r\n0,0,0,1\n0,0,oops,1\n")
+    write(files.dump, "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n1\nITEM: BOX BOUNDS ff ff ff\n0 1\n0 1\n0 1\n" *
+                      "ITEM: ATOMS id type x y z radius\n1 1 0.5 0.5 0.5 0.1\n")
     write(files.junk, UInt8.(repeat(0:255, 4)))   # binary, not a bed
     write(files.newer_model, replace(HAND_WRITTEN_MODEL, "\"format_version\": 1" => "\"format_version\": 2"))
     write(files.no_setup_model, "{\"format\": \"porebed-phi-model\", \"format_version\": 1}")
@@ -1622,6 +1640,18 @@ end
         @test centers(back) == centers(bed)
         @test radii(back) == radii(bed)
         @test info(back) == info(bed)
+        # Files of other DEM codes: every writer and reader round trips the bed exactly.
+        for (name, format) in (("two.dump", :auto), ("two.data", "lammps-data"), ("two.xyzr", :xyzr),
+                               ("two.xyzd", PB_BED_FORMAT_XYZD), ("two.txt", "yade-text"))
+            file_path = joinpath(dir, name)
+            @test write_bed(bed, file_path; format = format, length_unit = 1) == file_path
+            corner = fill(NaN, 3)
+            again = read_bed(file_path; format = format, length_unit = 1.0, origin = corner)
+            @test centers(again) == centers(bed) && radii(again) == radii(bed) && info(again) == info(bed)
+            @test corner == [0.0, 0.0, 0.0]
+        end
+        @test bed_format("run.liggghts") == PB_BED_FORMAT_LAMMPS_DUMP
+        @test bed_format(:data) == PB_BED_FORMAT_LAMMPS_DATA
         # Without the container comment the container is the bounding box of the surfaces, and
         # the spheres are shifted into it.
         bare = joinpath(dir, "bare.csv")

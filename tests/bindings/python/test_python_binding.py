@@ -873,6 +873,34 @@ class BedTest(unittest.TestCase):
             self.assertAlmostEqual(1 - vs / (lx * ly * lz), REM_POROSITY, delta=1e-12)
             self.assertIn("%d spheres" % n, repr(bed))
 
+    def test_bed_files_of_other_dem_codes(self):
+        centers = np.array([[0.25, 0.5, 0.5], [0.75, 0.5, 1.5]]) + np.array([1e-17, np.pi * 1e-3, 1 / 3])
+        radii = np.array([0.2, 0.25]) * (1 + 2.0 ** -52)
+        with tempfile.TemporaryDirectory() as folder, \
+                porebed.Bed.from_arrays(centers, radii, (1.0, 1.0, 2.0), periodic_x=True) as bed:
+            for name, fmt in (("bed.dump", "auto"), ("bed.data", "lammps-data"), ("bed.xyzr", "xyzr"),
+                              ("bed.xyzd", capi.PB_BED_FORMAT_XYZD), ("bed.txt", "yade-text")):
+                path = os.path.join(folder, name)
+                bed.write(path, format=fmt, length_unit=1.0)
+                with porebed.Bed.read(pathlib.Path(path), format=fmt, length_unit=1.0,
+                                      periodic_x=fmt == "lammps-data") as back:
+                    np.testing.assert_array_equal(back.centers, centers)  # bit for bit
+                    np.testing.assert_array_equal(back.radii, radii)
+                    self.assertEqual(back.box, bed.box)
+                    self.assertEqual((back.periodic_x, back.periodic_y), (True, False))
+                    self.assertEqual(back.file_origin, (0.0, 0.0, 0.0))
+            # millimetres: the lower box corner becomes the origin, lengths scale by 1e-3
+            path = os.path.join(folder, "mm.lammpstrj")
+            with open(path, "w") as f:
+                f.write("ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n1\nITEM: BOX BOUNDS ff ff ff\n"
+                        "-1 1\n0 2\n0 4\nITEM: ATOMS radius z y x id\n0.5 1 1 0 1\n")
+            with porebed.Bed.read(path, length_unit=1e-3, frame=0) as mm:
+                self.assertEqual(mm.box, (2e-3, 2e-3, 4e-3))
+                np.testing.assert_allclose(mm.centers, [[1e-3, 1e-3, 1e-3]], rtol=1e-15)
+                self.assertEqual(mm.file_origin, (-1e-3, 0.0, 0.0))
+            self.assertEqual(tuple(capi.pb_bed_format_from_name("run.liggghts")),
+                             (capi.PB_OK, capi.PB_BED_FORMAT_LAMMPS_DUMP))
+
     def test_csv_and_vtk_files(self):
         bed, centers, radii = small_bed()
         # awkward values that need all 17 digits
@@ -3168,6 +3196,11 @@ _C3 = [[0.5, 0.5, 0.5], [0.2, 0.3, 0.4], [0.6, 0.7, 0.8]]  # three centres
 _R3 = [0.1, 0.1, 0.1]
 
 
+# One frame of a LAMMPS dump: 1 sphere in the unit box with walls.
+_DUMP = ("ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n1\nITEM: BOX BOUNDS ff ff ff\n0 1\n0 1\n0 1\n"
+         "ITEM: ATOMS id type x y z radius\n1 1 0.5 0.5 0.5 0.1\n")
+
+
 def _csv(name, text):
     """A file holding text in the temporary folder; its path."""
     path = os.path.join(_BAD_FOLDER.name, name)
@@ -3306,6 +3339,61 @@ BAD_BED_INPUTS = [
      (STATUS, NUL, "path")),
     ("write_vtk NULL bed, low level", lambda: capi.pb_bed_write_vtk(None, "bed.vtk"),
      (STATUS, NUL, "bed")),
+    # bed files of other DEM codes (Bed.read / Bed.write, pb_bed_format_from_name)
+    ("read dump without length_unit",
+     lambda: porebed.Bed.read(_csv("a.dump", _DUMP)), (ERR, INV, "length_unit is required")),
+    ("read dump length_unit = 0", lambda: porebed.Bed.read(_csv("b.dump", _DUMP), length_unit=0),
+     (ERR, OOR, "length_unit")),
+    ("read dump length_unit NaN", lambda: porebed.Bed.read(_csv("c.dump", _DUMP), length_unit=NAN),
+     (ERR, INV, "length_unit")),
+    ("read dump length_unit a str",
+     lambda: porebed.Bed.read(_csv("d.dump", _DUMP), length_unit="mm"), (TypeError, None, "length_unit")),
+    ("read CSV length_unit = 1e-3",
+     lambda: porebed.Bed.read(_csv("e.csv", "x,y,z,r\n1,2,3,0.1\n"), length_unit=1e-3),
+     (ERR, OOR, "metres")),
+    ("read dump frame 5 of 1", lambda: porebed.Bed.read(_csv("f.dump", _DUMP), length_unit=1, frame=5),
+     (ERR, PARSE, "f.dump:10: frame 5")),
+    ("read dump frame a float",
+     lambda: porebed.Bed.read(_csv("g.dump", _DUMP), length_unit=1, frame=0.5), (TypeError, None, "frame")),
+    ("read dump frame beyond int64",
+     lambda: porebed.Bed.read(_csv("h.dump", _DUMP), length_unit=1, frame=2 ** 63), (ERR, OOR, "frame")),
+    ("read dump periodic_x", lambda: porebed.Bed.read(_csv("i.dump", _DUMP), length_unit=1, periodic_x=True),
+     (ERR, INV, "periodic flags")),
+    ("read dump periodic along z",
+     lambda: porebed.Bed.read(_csv("j.dump", _DUMP.replace("ff ff ff", "pp pp pp")), length_unit=1),
+     (ERR, UNSUPPORTED, "j.dump:5: the box is periodic along z")),
+    ("read dump truncated",
+     lambda: porebed.Bed.read(_csv("k.dump", _DUMP[:-20]), length_unit=1), (ERR, PARSE, "k.dump:")),
+    ("read format unknown", lambda: porebed.Bed.read(_csv("l.dump", _DUMP), format="vtk", length_unit=1),
+     (ERR, INV, "format")),
+    ("read format = 9", lambda: porebed.Bed.read(_csv("m.dump", _DUMP), format=9, length_unit=1),
+     (ERR, OOR, "format")),
+    ("read format None", lambda: porebed.Bed.read(_csv("n.dump", _DUMP), format=None, length_unit=1),
+     (TypeError, None, "format")),
+    ("read unknown extension", lambda: porebed.Bed.read(_csv("o.vtk", _DUMP), length_unit=1),
+     (ERR, INV, "cannot tell the bed format")),
+    ("read missing file", lambda: porebed.Bed.read(_NO_FOLDER + "/bed.data", length_unit=1),
+     (ERR, IO, _NO_FOLDER + "/bed.data")),
+    ("read path an int", lambda: porebed.Bed.read(3), (TypeError, None, "path")),
+    ("read NULL path, low level", lambda: capi.pb_bed_read(None, 0, 1.0, -1, 0), (STATUS, NUL, "path")),
+    ("read flags = 4, low level", lambda: capi.pb_bed_read(_csv("p.dump", _DUMP), 0, 1.0, -1, 4),
+     (STATUS, OOR, "flags")),
+    ("write dump without length_unit", lambda: small_bed()[0].write(os.path.join(_BAD_FOLDER.name, "w.dump")),
+     (ERR, INV, "length_unit is required")),
+    ("write data density 0",
+     lambda: small_bed()[0].write(os.path.join(_BAD_FOLDER.name, "w.data"), length_unit=1, density=0),
+     (ERR, OOR, "density")),
+    ("write unwritable path", lambda: small_bed()[0].write(_NO_FOLDER + "/bed.xyzr", length_unit=1),
+     (ERR, IO, _NO_FOLDER + "/bed.xyzr")),
+    ("write unknown extension", lambda: small_bed()[0].write(os.path.join(_BAD_FOLDER.name, "w.vtk"),
+                                                             length_unit=1),
+     (ERR, INV, "cannot tell the bed format")),
+    ("write NULL bed, low level", lambda: capi.pb_bed_write(None, "bed.dump", 0, 1.0, 2500.0),
+     (STATUS, NUL, "bed")),
+    ("format_from_name unknown, low level", lambda: capi.pb_bed_format_from_name("bed.vtk"),
+     (STATUS, INV, "names no bed format")),
+    ("format_from_name NULL, low level", lambda: capi.pb_bed_format_from_name(None),
+     (STATUS, NUL, "name")),
     # properties and histograms
     ("properties samples = 10", lambda: small_bed()[0].properties(samples=10),
      (ERR, OOR, "samples")),
