@@ -65,16 +65,28 @@ if(_pb_py_to_libdir STREQUAL "")
   set(_pb_py_to_libdir ".")
 endif()
 
+# A wheel (pip install ., bindings/python/build_backend) ships libporebed.so.<abi> inside the
+# package next to the module, and sets this to $ORIGIN.
+set(PB_PYTHON_INSTALL_RPATH "" CACHE STRING
+    "RPATH of the installed module (empty: the libdir relative to the installed package)")
+if(PB_PYTHON_INSTALL_RPATH)
+  set(_pb_py_install_rpath "${PB_PYTHON_INSTALL_RPATH}")
+else()
+  set(_pb_py_install_rpath "\$ORIGIN/${_pb_py_to_libdir}")
+endif()
+
 set_target_properties(porebed_python PROPERTIES
   OUTPUT_NAME capi                 # _capi<suffix>, as capi.py imports it (UseSWIG adds "_")
   SUFFIX "${_pb_py_suffix}"
   LIBRARY_OUTPUT_DIRECTORY "${_pb_py_package_dir}"
   BUILD_RPATH "${PROJECT_BINARY_DIR}/lib"
-  INSTALL_RPATH "\$ORIGIN/${_pb_py_to_libdir}"
+  INSTALL_RPATH "${_pb_py_install_rpath}"
   C_VISIBILITY_PRESET hidden)      # SWIG marks PyInit__capi itself as exported
 
 # ---- the pure-Python package, copied into the build tree at build time ----------------------
-file(GLOB _pb_py_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/porebed/*.py")
+# With the type stubs (*.pyi) and their PEP 561 marker (py.typed).
+file(GLOB _pb_py_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/porebed/*.py"
+     "${CMAKE_CURRENT_SOURCE_DIR}/porebed/*.pyi" "${CMAKE_CURRENT_SOURCE_DIR}/porebed/py.typed")
 set(_pb_py_copies "")
 foreach(_src IN LISTS _pb_py_sources)
   get_filename_component(_name "${_src}" NAME)

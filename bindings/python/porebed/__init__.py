@@ -99,6 +99,8 @@ if capi.pb_abi_version() != capi.PB_ABI_VERSION:  # cannot happen with a matchin
 # ---------------------------------------------------------------------------------------------
 
 VersionInfo = collections.namedtuple("VersionInfo", "major minor patch")
+VersionInfo.__doc__ = ("Version of libporebed as returned by version(): major, minor and patch "
+                       "numbers (ints), e.g. VersionInfo(major=0, minor=4, patch=0).")
 
 
 def version():

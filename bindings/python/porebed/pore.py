@@ -221,7 +221,10 @@ class PermeabilityResult(OwnedHandle):
         return self._tau_map
 
     def _float(key):
-        return property(lambda self: self._summary[key], doc="The summary value %r." % key)
+        unit = dict(zip(_SUMMARY_KEYS, _SUMMARY_UNITS)).get(key, "?")
+        return property(lambda self: self._summary[key],
+                        doc="The summary value %r [%s], a float: summary[%r] (see "
+                            "pore_summary_keys())." % (key, unit, key))
 
     K = _float("K")
     K_interior = _float("K_interior")

@@ -295,10 +295,14 @@ class TortuosityResult(OwnedHandle):
 
     def _int(key):
         return property(lambda self: int(self._summary[key]),
-                        doc="The summary value %r (int)." % key)
+                        doc="The summary value %r, an int: summary[%r] (see ptm_summary_keys())."
+                            % (key, key))
 
     def _float(key):
-        return property(lambda self: self._summary[key], doc="The summary value %r." % key)
+        unit = dict(zip(_SUMMARY_KEYS, _SUMMARY_UNITS)).get(key, "?")
+        return property(lambda self: self._summary[key],
+                        doc="The summary value %r [%s], a float (NaN if no path succeeded): "
+                            "summary[%r] (see ptm_summary_keys())." % (key, unit, key))
 
     tau_mean = _float("tau_mean")
     tau_sd = _float("tau_sd")

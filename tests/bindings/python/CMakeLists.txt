@@ -34,3 +34,18 @@ set_tests_properties(python_binding_coverage PROPERTIES
   ENVIRONMENT "${_pb_py_test_env}"
   LABELS "python;bindings"
   TIMEOUT 60)
+
+# Every public function, class, method and property of the package has a docstring.
+add_test(NAME python_docs
+  COMMAND ${Python3_EXECUTABLE} "${CMAKE_CURRENT_SOURCE_DIR}/check_docs.py"
+          "${PROJECT_SOURCE_DIR}/bindings/python/porebed"
+  WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+# The type stubs (porebed/*.pyi, py.typed) cover every exported name with its signature.
+add_test(NAME python_stubs
+  COMMAND ${Python3_EXECUTABLE} "${CMAKE_CURRENT_SOURCE_DIR}/check_stubs.py"
+          "${PROJECT_SOURCE_DIR}/bindings/python/porebed"
+  WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+set_tests_properties(python_docs python_stubs PROPERTIES
+  ENVIRONMENT "${_pb_py_test_env}"
+  LABELS "python;bindings"
+  TIMEOUT 60)
