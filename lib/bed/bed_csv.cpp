@@ -79,12 +79,7 @@ Bed read_bed_csv(const std::string& path, BedCsvInfo* info_out) {
     if (text.empty()) continue;
     has_content = true;
     if (text.front() == '#') {
-      Container box;
-      if (parse_container_comment(in, text.substr(1), 1.0, box)) {
-        if (has_container) in.fail("a second container line; the file must have at most one");
-        bed.box = box;
-        has_container = true;
-      }
+      parse_container_comment(in, text.substr(1), 1.0, bed.box, has_container);
       continue;
     }
     if (!has_header) {

@@ -1,6 +1,7 @@
 #include "bed/bed_format.h"
 
 #include <cctype>
+#include <optional>
 #include <string>
 
 #include "bed/bed_csv.h"
@@ -17,6 +18,23 @@ std::string lower(std::string_view s) {
   std::string out(s);
   for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return out;
+}
+
+// File extensions (lower case) and the format they name; the same words are accepted as names.
+struct Extension {
+  const char* text;
+  BedFormat format;
+};
+constexpr Extension kExtensions[] = {
+    {"csv", BedFormat::Csv},          {"dump", BedFormat::LammpsDump}, {"lammpstrj", BedFormat::LammpsDump},
+    {"liggghts", BedFormat::LammpsDump}, {"data", BedFormat::LammpsData}, {"lmp", BedFormat::LammpsData},
+    {"xyzr", BedFormat::Xyzr},        {"xyzd", BedFormat::Xyzd},       {"txt", BedFormat::YadeText},
+};
+
+std::optional<BedFormat> format_of_extension(const std::string& extension) {
+  for (const Extension& e : kExtensions)
+    if (extension == e.text) return e.format;
+  return std::nullopt;
 }
 
 constexpr const char* kKnown =
@@ -61,25 +79,16 @@ std::optional<BedFormat> bed_format_from_key(std::string_view key) {
   const std::string k = lower(key);
   for (int f = 0; f < kBedFormatCount; ++f)
     if (k == bed_format_key(static_cast<BedFormat>(f))) return static_cast<BedFormat>(f);
-  if (k == "dump" || k == "lammpstrj" || k == "liggghts") return BedFormat::LammpsDump;
-  if (k == "data" || k == "lmp") return BedFormat::LammpsData;
-  if (k == "yade" || k == "txt") return BedFormat::YadeText;
-  return std::nullopt;
+  if (k == "yade") return BedFormat::YadeText;
+  return format_of_extension(k);
 }
 
 std::optional<BedFormat> bed_format_from_path(std::string_view path) {
   const std::size_t slash = path.find_last_of('/');
   const std::string name = lower(slash == std::string_view::npos ? path : path.substr(slash + 1));
   const std::size_t dot = name.find_last_of('.');
-  if (dot != std::string::npos && dot > 0) {
-    const std::string extension = name.substr(dot + 1);
-    if (extension == "csv") return BedFormat::Csv;
-    if (extension == "dump" || extension == "lammpstrj" || extension == "liggghts") return BedFormat::LammpsDump;
-    if (extension == "data" || extension == "lmp") return BedFormat::LammpsData;
-    if (extension == "xyzr") return BedFormat::Xyzr;
-    if (extension == "xyzd") return BedFormat::Xyzd;
-    if (extension == "txt") return BedFormat::YadeText;
-  }
+  if (dot != std::string::npos && dot > 0)
+    if (const auto format = format_of_extension(name.substr(dot + 1))) return format;
   if (name.rfind("dump.", 0) == 0) return BedFormat::LammpsDump;
   if (name.rfind("data.", 0) == 0) return BedFormat::LammpsData;
   return std::nullopt;

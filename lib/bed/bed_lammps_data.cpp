@@ -15,10 +15,6 @@ namespace {
 
 constexpr char kAxes[3] = {'x', 'y', 'z'};
 
-[[noreturn]] void unsupported(const TextLines& in, const std::string& message) {
-  throw Error(ErrorKind::Unsupported, in.path() + ":" + std::to_string(in.number()) + ": " + message);
-}
-
 // The line without its '#' comment (returned in `comment`, trimmed) and trimmed.
 std::string_view content_of(std::string_view line, std::string_view* comment = nullptr) {
   const std::size_t hash = line.find('#');
@@ -55,7 +51,7 @@ Bed read_lammps_data(const std::string& path, double length_unit, bool periodic_
     if (words.size() == 2 && words[1] == "atoms") {
       atoms = count_field(in, words[0], "the number of atoms", kMaxBedFileSpheres);
     } else if (words.size() == 6 && words[3] == "xy" && words[4] == "xz" && words[5] == "yz") {
-      unsupported(in, "a triclinic box ('xy xz yz'); porebed's container is an axis-aligned box");
+      in.fail_unsupported("a triclinic box ('xy xz yz'); porebed's container is an axis-aligned box");
     } else {
       for (int a = 0; a < 3; ++a) {
         const std::string l = std::string(1, kAxes[a]) + "lo", h = std::string(1, kAxes[a]) + "hi";
@@ -94,7 +90,7 @@ Bed read_lammps_data(const std::string& path, double length_unit, bool periodic_
       if (has_atoms) in.fail("a second Atoms section");
       // LIGGGHTS's atom_style granular has the columns of LAMMPS's sphere.
       if (!hint.empty() && hint != "sphere" && hint != "granular")
-        unsupported(in, "atom style " + quoted_text(hint) +
+        in.fail_unsupported("atom style " + quoted_text(hint) +
                             "; porebed reads atom_style sphere (id type diameter density x y z)");
       has_atoms = true;
     }

@@ -40,10 +40,6 @@ struct Frame {
   BedFileInfo info;
 };
 
-[[noreturn]] void unsupported(const TextLines& in, const std::string& message) {
-  throw Error(ErrorKind::Unsupported, in.path() + ":" + std::to_string(in.number()) + ": " + message);
-}
-
 // The next line that is not blank, or false at the end of the file.
 bool next_content(TextLines& in, std::string_view& line) {
   while (in.next(line))
@@ -100,7 +96,7 @@ Box parse_box(TextLines& in, std::string_view flags_text) {
   const auto flags = split_words(flags_text);
   for (std::string_view f : flags)
     if (f == "xy" || f == "xz" || f == "yz")
-      unsupported(in, "a triclinic box (" + quoted_text(flags_text) +
+      in.fail_unsupported("a triclinic box (" + quoted_text(flags_text) +
                           "); porebed's container is an axis-aligned box, so only orthogonal boxes are read");
   if (!flags.empty() && flags.size() != 3)
     in.fail("the BOX BOUNDS flags " + quoted_text(flags_text) + " must be 3, e.g. 'pp pp ff' or 'ff ff ff'");
@@ -115,7 +111,7 @@ Box parse_box(TextLines& in, std::string_view flags_text) {
               " is not one of pp (periodic) or two of f, s, m (walls)");
     box.periodic[a] = f[0] == 'p';
     if (a == 2 && box.periodic[a])
-      unsupported(in, "the box is periodic along z (boundary 'pp'); porebed's z axis always has walls (flow runs "
+      in.fail_unsupported("the box is periodic along z (boundary 'pp'); porebed's z axis always has walls (flow runs "
                       "along it), so only x and y can be periodic");
   }
   const int line_of_box = static_cast<int>(in.number());

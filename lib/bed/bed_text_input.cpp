@@ -44,6 +44,10 @@ void TextLines::fail(const std::string& message) const {
   throw Error(ErrorKind::Parse, path_ + ":" + std::to_string(number_) + ": " + message);
 }
 
+void TextLines::fail_unsupported(const std::string& message) const {
+  throw Error(ErrorKind::Unsupported, path_ + ":" + std::to_string(number_) + ": " + message);
+}
+
 void TextLines::fail_at_end(const std::string& message) const {
   throw Error(ErrorKind::Parse, path_ + ":" + std::to_string(std::max<std::size_t>(number_, 1)) + ": " + message);
 }
@@ -111,7 +115,8 @@ void require_length_unit(double length_unit) {
   require_positive("length_unit", length_unit, "metres per length unit of the file");
 }
 
-bool parse_container_comment(const TextLines& in, std::string_view comment, double length_unit, Container& box) {
+bool parse_container_comment(const TextLines& in, std::string_view comment, double length_unit, Container& box,
+                             bool& seen) {
   const auto words = split_words(comment);
   if (words.empty() || words[0] != "container") return false;
   if (words.size() != 6)
@@ -128,9 +133,10 @@ bool parse_container_comment(const TextLines& in, std::string_view comment, doub
       in.fail(std::string("container periodic_") + "xy"[a] + " = " + quoted_text(words[4 + a]) + " must be 0 or 1");
     *flags[a] = words[4 + a] == "1";
   }
+  if (seen) in.fail("a second container line; the file must have at most one");
+  seen = true;
   return true;
 }
-
 
 void infer_bounding_container(const TextLines& in, Bed& bed, BedFileInfo& info) {
   if (bed.size() == 0) in.fail_at_end("no spheres and no '# container' line, so there is no container");

@@ -39,6 +39,9 @@ class TextLines {
   [[noreturn]] void fail(const std::string& message) const;
   // The same, for an error found at the end of the file (line = the last line, at least 1).
   [[noreturn]] void fail_at_end(const std::string& message) const;
+  // Throws pb::Error(Unsupported, "<path>:<current line>: message"): a valid file that asks for
+  // what porebed's container cannot be (a triclinic box, periodic z).
+  [[noreturn]] void fail_unsupported(const std::string& message) const;
   std::size_t number() const { return number_; }
   const std::string& path() const { return path_; }
 
@@ -74,8 +77,11 @@ void require_length_unit(double length_unit);
 
 // "# container lx ly lz periodic_x periodic_y" (the words after '#', lengths in the file's unit,
 // scaled by length_unit into box): porebed's own container comment, in its CSV and in the XYZR
-// files it writes. False for any other comment; fails naming the field for a malformed one.
-bool parse_container_comment(const TextLines& in, std::string_view comment, double length_unit, Container& box);
+// files it writes. False for any other comment; fails naming the field for a malformed one, then
+// when `seen` says the file already had one (a file has at most one); sets `seen` otherwise.
+// `box` may be partly written when it fails.
+bool parse_container_comment(const TextLines& in, std::string_view comment, double length_unit, Container& box,
+                             bool& seen);
 
 // The bounding box of the sphere surfaces becomes the container, walls on all sides, and the
 // spheres move with it because a Container starts at the origin. Fails at the end of the file

@@ -26,17 +26,12 @@ Bed read_xyzr(const std::string& path, SphereSize size, double length_unit, bool
     if (text.empty()) continue;
     has_content = true;
     if (text.front() == '#') {
-      Container box;
-      if (parse_container_comment(in, text.substr(1), length_unit, box)) {
-        if (has_container) in.fail("a second container line; the file must have at most one");
-        if (periodic_x || periodic_y)
-          throw Error(ErrorKind::InvalidArgument,
-                      path + ":" + std::to_string(in.number()) +
-                          ": the file states its container and periodic sides; periodic flags from the caller "
-                          "apply only to files without a '# container' line");
-        bed.box = box;
-        has_container = true;
-      }
+      if (parse_container_comment(in, text.substr(1), length_unit, bed.box, has_container) &&
+          (periodic_x || periodic_y))
+        throw Error(ErrorKind::InvalidArgument,
+                    path + ":" + std::to_string(in.number()) +
+                        ": the file states its container and periodic sides; periodic flags from the caller "
+                        "apply only to files without a '# container' line");
       continue;
     }
     const auto words = split_words(text);
