@@ -2,8 +2,6 @@
 // the file. A bed that reads must be a valid bed (finite positive box, finite centres, r > 0), its
 // getters must agree with pb_bed_info(), and pb_bed_write_csv() + pb_bed_read_csv() must give it
 // back bit for bit.
-#include <unistd.h>
-
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
@@ -17,21 +15,12 @@ using pb_fuzz::OutArray;
 
 namespace {
 
-// Per process temporary files (libFuzzer's -fork/-jobs run several processes), removed at exit.
+// The input and output files of this process (pb_fuzz::TempFiles removes them at exit).
 struct TempFiles {
-  std::string in, out, vtk;
-  TempFiles() {
-    const char* dir = std::getenv("TMPDIR");
-    const std::string base = std::string(dir && *dir ? dir : "/tmp") + "/porebed-fuzz-bed-" + std::to_string(::getpid());
-    in = base + "-in.csv";
-    out = base + "-out.csv";
-    vtk = base + "-out.vtk";
-  }
-  ~TempFiles() {
-    std::remove(in.c_str());
-    std::remove(out.c_str());
-    std::remove(vtk.c_str());
-  }
+  pb_fuzz::TempFiles files{"bed"};
+  std::string in = files.path("in.csv");
+  std::string out = files.path("out.csv");
+  std::string vtk = files.path("out.vtk");
 };
 
 const TempFiles& temp_files() {

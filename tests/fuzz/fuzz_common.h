@@ -3,6 +3,8 @@
 // replay (replay_main.cpp) fails.
 #pragma once
 
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdarg>
 #include <cstdint>
@@ -52,6 +54,29 @@ inline void expect_status(pb_status got, pb_status want, const char* what) {
 }
 
 inline bool finite(double v) { return std::isfinite(v); }
+
+// Paths of per-process temporary files, "<TMPDIR or /tmp>/porebed-fuzz-<target>-<pid>-<suffix>"
+// (libFuzzer's -fork/-jobs run several processes at once); each is removed when this goes.
+class TempFiles {
+ public:
+  explicit TempFiles(const std::string& target) {
+    const char* dir = std::getenv("TMPDIR");
+    base_ = std::string(dir && *dir ? dir : "/tmp") + "/porebed-fuzz-" + target + "-" + std::to_string(::getpid());
+  }
+  ~TempFiles() {
+    for (const std::string& p : paths_) std::remove(p.c_str());
+  }
+  TempFiles(const TempFiles&) = delete;
+  TempFiles& operator=(const TempFiles&) = delete;
+  std::string path(const std::string& suffix) {
+    paths_.push_back(base_ + "-" + suffix);
+    return paths_.back();
+  }
+
+ private:
+  std::string base_;
+  std::vector<std::string> paths_;
+};
 
 // Consumes the fuzz input front to back; reads past the end give zeros, so every input decodes.
 class Input {

@@ -3,8 +3,6 @@
 // and first frame) and as a data file. A failure must be PB_ERR_PARSE or PB_ERR_UNSUPPORTED
 // naming "<path>:<line>:" and must leave the out-pointers untouched; a bed that reads must be
 // valid, and writing it in the same format and reading it back must give it bit for bit.
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -18,19 +16,11 @@ using pb_fuzz::finding;
 
 namespace {
 
-// Per process temporary files (libFuzzer's -fork/-jobs run several processes), removed at exit.
+// The input and output files of this process (pb_fuzz::TempFiles removes them at exit).
 struct TempFiles {
-  std::string in, out;
-  TempFiles() {
-    const char* dir = std::getenv("TMPDIR");
-    const std::string base = std::string(dir && *dir ? dir : "/tmp") + "/porebed-fuzz-dump-" + std::to_string(::getpid());
-    in = base + "-in.txt";
-    out = base + "-out.txt";
-  }
-  ~TempFiles() {
-    std::remove(in.c_str());
-    std::remove(out.c_str());
-  }
+  pb_fuzz::TempFiles files{"dump"};
+  std::string in = files.path("in.txt");
+  std::string out = files.path("out.txt");
 };
 
 struct BedData {

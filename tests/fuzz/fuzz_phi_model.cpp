@@ -3,8 +3,6 @@
 // PB_ERR_UNSUPPORTED for a newer format_version) naming the file, *out untouched. A model that
 // loads must answer every getter, evaluate and give closures (or refuse them with a proper
 // status), and write + load must give it back evaluating to the same bits.
-#include <unistd.h>
-
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
@@ -17,19 +15,11 @@ using pb_fuzz::finding;
 
 namespace {
 
-// Per process temporary files (libFuzzer's -fork/-jobs run several processes), removed at exit.
+// The input and output files of this process (pb_fuzz::TempFiles removes them at exit).
 struct TempFiles {
-  std::string in, out;
-  TempFiles() {
-    const char* dir = std::getenv("TMPDIR");
-    const std::string base = std::string(dir && *dir ? dir : "/tmp") + "/porebed-fuzz-phi-" + std::to_string(::getpid());
-    in = base + "-in.json";
-    out = base + "-out.json";
-  }
-  ~TempFiles() {
-    std::remove(in.c_str());
-    std::remove(out.c_str());
-  }
+  pb_fuzz::TempFiles files{"phi"};
+  std::string in = files.path("in.json");
+  std::string out = files.path("out.json");
 };
 
 const TempFiles& temp_files() {
