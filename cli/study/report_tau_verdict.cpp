@@ -11,9 +11,16 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
+// Changes of tau, to four decimals (tau is about 1.2; the scatter of a bed about 1e-3).
 std::string signed_number(double v) {
   char text[32];
   std::snprintf(text, sizeof text, "%+.4f", v);
+  return text;
+}
+
+std::string fixed_number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4f", v);
   return text;
 }
 
@@ -26,7 +33,7 @@ std::string number(double v) {
 std::string sentence(const std::string& name, const Trend& t) {
   if (t.beds == 0) return name + ": no bed has a value";
   std::string s = name + " changes by " + signed_number(t.change());
-  if (std::isfinite(t.slope_se)) s += " \u00b1 " + signed_number(t.change_2se()).substr(1);
+  if (std::isfinite(t.slope_se)) s += " \u00b1 " + fixed_number(t.change_2se());
   return s + ": it " + t.word();
 }
 
@@ -79,9 +86,11 @@ std::string paragraph(const Input& in) {
       " (the paper's measure, Fig. 17, and the \u03c4 of the one closure that takes a tortuosity, "
       "kozeny_carman_paper) and \u03c4<sub>core</sub>, the same paths measured away from the bottom and top wall "
       "layers. The paper's rise of \u03c4 with \u03c3";
-  if (std::isfinite(in.paper_at_min) && std::isfinite(in.paper_at_max) && mean.beds > 0)
-    p += " (Eq. 20: " + signed_number(in.paper_at_max - in.paper_at_min) + " from \u03c3 = " + number(mean.sigma_min) +
-         " to " + number(mean.sigma_max) + " mm)";
+  const double paper_rise =
+      in.paper_tau && mean.beds > 0 ? in.paper_tau(mean.sigma_max) - in.paper_tau(mean.sigma_min) : kNaN;
+  if (std::isfinite(paper_rise))
+    p += " (Eq. 20: " + signed_number(paper_rise) + " from \u03c3 = " + number(mean.sigma_min) + " to " +
+         number(mean.sigma_max) + " mm)";
   p += " is not an acceptance criterion of porebed: S0's whole-bed \u03c4\u0304 shows no such rise on porebed's beds "
        "nor on YADE's beds of the same recipe (docs/method.md, the tortuosity decision). Over this run's " +
        std::to_string(mean.beds) + " beds of set " + svg::escape(in.set) + ", between \u03c3 = " +

@@ -4,6 +4,7 @@
 // not an acceptance criterion. Neither measure is chosen for its trend.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -28,8 +29,9 @@ struct Input {
   std::string set;          // the set shown (A if the run has it)
   std::string ptm_variant;  // the study's PTM rule set, e.g. S0
   std::vector<double> sigma_mm, tau_mean, tau_core;  // one entry per bed of the set
-  // The paper's Eq. 20 at the run's sigma_min and sigma_max (NaN when not comparable).
-  double paper_at_min = 0, paper_at_max = 0;
+  // The paper's Eq. 20 as a function of sigma [mm] (empty when there is none), evaluated at the
+  // ends of the sigma range that the tau-bar trend covers.
+  std::function<double(double)> paper_tau;
 };
 
 // The paragraph <p id="tau-verdict"> for section 3 of report.html.

@@ -834,12 +834,8 @@ std::string tau_verdict_paragraph(const Context& c) {
     in.tau_mean.push_back(t.number(r, mean_col));
     in.tau_core.push_back(t.number(r, core_col));
   }
-  in.paper_at_min = in.paper_at_max = kNaN;
-  const paper::Function* eq20 = paper::function_for("tau");
-  if (eq20 && !in.sigma_mm.empty()) {
-    in.paper_at_min = paper::evaluate(eq20->model, eq20->params, min_of(in.sigma_mm));
-    in.paper_at_max = paper::evaluate(eq20->model, eq20->params, max_of(in.sigma_mm));
-  }
+  if (const paper::Function* eq20 = paper::function_for("tau"))
+    in.paper_tau = [eq20](double sigma_mm) { return paper::evaluate(eq20->model, eq20->params, sigma_mm); };
   return tau_verdict::paragraph(in);
 }
 
