@@ -6,6 +6,7 @@
 #include <string>
 
 #include "rem/cell_grid.h"
+#include "rem/contact_law.h"
 #include "rem/initial_cloud.h"
 #include "util/check.h"
 #include "util/error.h"
@@ -30,22 +31,11 @@ constexpr std::int64_t kHistoryEvery = 100;
 
 std::size_t blocks_of(std::size_t n) { return (n + kBlock - 1) / kBlock; }
 
-// One sphere's state in a single cache-aligned record: the pair loop reads two spheres at a time
-// from scattered indices, and one 128-byte record is two cache lines instead of a dozen arrays.
-struct alignas(64) Sphere {
-  double x, y, z, r;
-  double vx, vy, vz, m;
-  double wx, wy, wz, inertia;
-  double bx, by, bz;  // position at the last neighbour build
-  double pad;
-};
-
-// What one pair contributes in a step, in one cache line.
-struct alignas(64) PairForce {
-  double fx, fy, fz;  // force on i
-  double mx, my, mz;  // n x F_t (both torques follow from it)
-  double overlap;     // delta > 0 in contact, else 0
-  double normal_force;
+// What one pair contributes in a step: the force on i (j feels the opposite) and n x F_t (the
+// torque on either sphere is -r times it); zero when the pair is apart.
+struct PairForce {
+  double fx, fy, fz;
+  double mx, my, mz;
 };
 
 // Verlet list of sphere pairs (i < j, sorted) within r_i + r_j + skin, with the tangential spring
@@ -53,7 +43,7 @@ struct alignas(64) PairForce {
 // per sphere in a fixed order (no atomics, deterministic).
 struct PairList {
   std::vector<int> i, j;
-  std::vector<double> sx, sy, sz;        // tangential spring displacement
+  std::vector<Spring> spring;            // tangential spring displacement, as i sees it
   std::vector<PairForce> out;
   std::vector<int> incident_start, incident;  // CSR: for sphere a, entries 2 p (+1 if a is j)
   std::size_t size() const { return i.size(); }
@@ -63,6 +53,28 @@ struct Stats {
   double overlap_sum = 0, overlap_max = 0, contacts = 0, wall_max = 0;
   double mass_v2 = 0, mass = 0, net_force = 0, contact_force = 0, displacement_max = 0;
 };
+
+// The force of the two rigid frictionless walls of one axis on a sphere at `pos` moving at `vel`
+// (linear spring-dashpot, no tension); adds its magnitude to `contact_force` and the deepest
+// penetration to `wall_max`.
+inline double wall_force(double pos, double vel, double r, double length, double kn, double cn,
+                         double& contact_force, double& wall_max) {
+  const double low = r - pos, high = pos + r - length;
+  double f = 0;
+  if (low > 0) {
+    const double fw = std::max(0.0, kn * low - cn * vel);
+    f += fw;
+    contact_force += fw;
+    wall_max = std::max(wall_max, low);
+  }
+  if (high > 0) {
+    const double fw = std::max(0.0, kn * high + cn * vel);
+    f -= fw;
+    contact_force += fw;
+    wall_max = std::max(wall_max, high);
+  }
+  return f;
+}
 
 class Engine {
  public:
@@ -80,6 +92,7 @@ class Engine {
   Stats integrate();
   void set_scale(double s);
   void write_back();
+  SphereScale size() const { return SphereScale{scale_, 4.0 / 3.0 * kPi * o_.density}; }
   double porosity() const { return 1.0 - scale_ * scale_ * scale_ * base_volume_ / bed_.box.volume(); }
   void finish(const Stats& s);
   [[noreturn]] void fail(const std::string& why, const Stats& s);
@@ -99,6 +112,7 @@ class Engine {
   double base_volume_ = 0, base_mean_r_ = 0, base_max_r_ = 0;
   double scale_ = 1, scale_at_build_ = 0, mean_r_ = 0;
   double omega2_ = 0, damping_factor_ = 0, dt_ = 0, mu_ = 0, friction_angle_ = 0;
+  ContactLaw law_{};
   PairList pairs_;
   CellGrid grid_;
   std::vector<Stats> sphere_blocks_, pair_blocks_;  // per-block partial sums, reused every step
@@ -106,14 +120,7 @@ class Engine {
 };
 
 void Engine::set_scale(double s) {
-  scale_ = s;
-  const double volume_factor = 4.0 / 3.0 * kPi * o_.density;
-  for (std::size_t a = 0; a < n_; ++a) {
-    const double r = s * base_[a];  // radii stay in the requested ratios exactly
-    s_[a].r = r;
-    s_[a].m = volume_factor * r * r * r;
-    s_[a].inertia = 0.4 * s_[a].m * r * r;
-  }
+  scale_ = s;  // radii stay in the requested ratios exactly
   mean_r_ = s * base_mean_r_;
 }
 
@@ -123,7 +130,7 @@ void Engine::write_back() {
     bed_.x[k] = s_[a].x;
     bed_.y[k] = s_[a].y;
     bed_.z[k] = s_[a].z;
-    bed_.r[k] = s_[a].r;
+    bed_.r[k] = size().radius(s_[a]);
   }
 }
 
@@ -151,6 +158,7 @@ void Engine::order_spatially() {
     s_[a].y = bed_.y[k];
     s_[a].z = bed_.z[k];
     base_[a] = requested_[k];
+    s_[a].base = requested_[k];
   }
 }
 
@@ -193,6 +201,7 @@ void Engine::setup() {
   dt_ = o_.timestep_safety * 2.0 / std::sqrt(13.0 * omega2_);
   friction_angle_ = o_.friction_angle;
   mu_ = std::tan(friction_angle_);
+  law_ = ContactLaw{omega2_, damping_factor_, dt_, mu_, o_.tangential_ratio};
 
   const double initial_scale = std::cbrt((1.0 - o_.initial_porosity) * bed_.box.volume() / base_volume_);
   // r^3 or lx ly lz beyond a double (a valid bed of radius 1e308) would place spheres of radius
@@ -230,7 +239,7 @@ void Engine::rebuild_neighbors() {
     grid_.for_each_near(cx, cy, cz, [&](int b) {
       if (b <= static_cast<int>(a)) return;
       const double dx = x[a] - x[b], dy = y[a] - y[b], dz = z[a] - z[b];
-      const double reach = s_[a].r + s_[b].r + skin;
+      const double reach = size().radius(s_[a]) + size().radius(s_[b]) + skin;
       if (dx * dx + dy * dy + dz * dz < reach * reach) list.push_back(b);
     });
     std::sort(list.begin(), list.end());
@@ -246,12 +255,12 @@ void Engine::rebuild_neighbors() {
       next.j.push_back(b);
     }
   // Carry the tangential springs of pairs that stay (both lists are sorted by (i, j)).
-  next.sx.assign(total, 0); next.sy.assign(total, 0); next.sz.assign(total, 0);
+  next.spring.assign(total, Spring{});
   for (std::size_t p = 0, q = 0; p < total && q < pairs_.size();) {
     const auto key_new = std::make_pair(next.i[p], next.j[p]);
     const auto key_old = std::make_pair(pairs_.i[q], pairs_.j[q]);
     if (key_new == key_old) {
-      next.sx[p] = pairs_.sx[q]; next.sy[p] = pairs_.sy[q]; next.sz[p] = pairs_.sz[q];
+      next.spring[p] = pairs_.spring[q];
       ++p; ++q;
     } else if (key_new < key_old) {
       ++p;
@@ -282,64 +291,34 @@ void Engine::rebuild_neighbors() {
   ++report_.neighbor_rebuilds;
 }
 
+// Every listed pair once, in fixed blocks of pairs: its force into its slot, and the block's
+// overlap sums (which steer growth and friction) alongside, so no second pass reads the slots.
 void Engine::compute_pair_forces() {
   PairList& P = pairs_;
-  const std::size_t np = P.size();
-  const double dt = dt_, mu = mu_, kt_ratio = o_.tangential_ratio;
+  const std::size_t np = P.size(), npb = blocks_of(np);
+  pair_blocks_.resize(npb);
+  law_.mu = mu_;
+  const ContactLaw law = law_;
   const Sphere* S = s_.data();
+  const SphereScale sizes = size();
 #pragma omp parallel for num_threads(threads_) schedule(static)
-  for (std::size_t p = 0; p < np; ++p) {
-    const Sphere& A = S[P.i[p]];
-    const Sphere& B = S[P.j[p]];
-    PairForce& out = P.out[p];
-    const double dx = A.x - B.x, dy = A.y - B.y, dz = A.z - B.z;
-    const double dist2 = dx * dx + dy * dy + dz * dz;
-    const double reach = A.r + B.r;
-    if (dist2 >= reach * reach || dist2 == 0) {  // apart: the spring is released
-      out = PairForce{};
-      P.sx[p] = P.sy[p] = P.sz[p] = 0;
-      continue;
+  for (std::size_t blk = 0; blk < npb; ++blk) {
+    Stats st;
+    const std::size_t end = std::min(np, (blk + 1) * kBlock);
+    for (std::size_t p = blk * kBlock; p < end; ++p) {
+      ContactForce c;
+      PairForce& out = P.out[p];
+      if (!contact_force(S[P.i[p]], S[P.j[p]], P.spring[p], law, sizes, c)) {
+        out = PairForce{};
+        continue;
+      }
+      out = PairForce{c.fx, c.fy, c.fz, c.mx, c.my, c.mz};
+      st.overlap_sum += c.overlap;
+      st.overlap_max = std::max(st.overlap_max, c.overlap);
+      st.contacts += 1;
     }
-    const double dist = std::sqrt(dist2);
-    const double inv = 1.0 / dist;
-    const double nx = dx * inv, ny = dy * inv, nz = dz * inv;  // from B to A
-    const double delta = reach - dist;
-    const double m_eff = A.m * B.m / (A.m + B.m);
-    const double kn = m_eff * omega2_, cn = m_eff * damping_factor_;
-    // Relative velocity of A's contact point against B's: v_A - v_B - r_A w_A x n - r_B w_B x n.
-    const double cxw = -(A.r * (A.wy * nz - A.wz * ny) + B.r * (B.wy * nz - B.wz * ny));
-    const double cyw = -(A.r * (A.wz * nx - A.wx * nz) + B.r * (B.wz * nx - B.wx * nz));
-    const double czw = -(A.r * (A.wx * ny - A.wy * nx) + B.r * (B.wx * ny - B.wy * nx));
-    const double vrx = A.vx - B.vx + cxw, vry = A.vy - B.vy + cyw, vrz = A.vz - B.vz + czw;
-    const double vn = vrx * nx + vry * ny + vrz * nz;
-    const double fn = std::max(0.0, kn * delta - cn * vn);  // no tension
-    // Tangential spring: keep it in the tangent plane, add this step's slip, cap by Coulomb.
-    double sx = P.sx[p], sy = P.sy[p], sz = P.sz[p];
-    const double sn = sx * nx + sy * ny + sz * nz;
-    sx += (vrx - vn * nx) * dt - sn * nx;
-    sy += (vry - vn * ny) * dt - sn * ny;
-    sz += (vrz - vn * nz) * dt - sn * nz;
-    const double kt = kt_ratio * kn;
-    double ftx = -kt * sx, fty = -kt * sy, ftz = -kt * sz;
-    const double ft2 = ftx * ftx + fty * fty + ftz * ftz;
-    const double limit = mu * fn;
-    if (ft2 > limit * limit) {
-      const double f = limit / std::sqrt(ft2);
-      ftx *= f; fty *= f; ftz *= f;
-      if (kt > 0) { sx = -ftx / kt; sy = -fty / kt; sz = -ftz / kt; }
-    }
-    P.sx[p] = sx; P.sy[p] = sy; P.sz[p] = sz;
-    out.fx = fn * nx + ftx; out.fy = fn * ny + fty; out.fz = fn * nz + ftz;
-    out.mx = ny * ftz - nz * fty; out.my = nz * ftx - nx * ftz; out.mz = nx * fty - ny * ftx;
-    out.overlap = delta;
-    out.normal_force = fn;
+    pair_blocks_[blk] = st;
   }
-}
-
-inline double damped(double f, double v, double lambda) {
-  // Non-viscous (Cundall) damping: the component loses lambda |f| against the motion.
-  const double fv = f * v;
-  return fv > 0 ? f * (1.0 - lambda) : (fv < 0 ? f * (1.0 + lambda) : f);
 }
 
 Stats Engine::integrate() {
@@ -350,6 +329,7 @@ Stats Engine::integrate() {
   const double dt = dt_, lambda = o_.damping;
   const Container box = bed_.box;
   const PairForce* out = P.out.data();
+  const SphereScale sizes = size();
 #pragma omp parallel for num_threads(threads_) schedule(static)
   for (std::size_t blk = 0; blk < nb; ++blk) {
     Stats st;
@@ -360,35 +340,21 @@ Stats Engine::integrate() {
       for (int k = P.incident_start[a]; k < P.incident_start[a + 1]; ++k) {
         const int e = P.incident[static_cast<std::size_t>(k)];
         const PairForce& c = out[e >> 1];
-        const double sign = (e & 1) ? -1.0 : 1.0;  // B feels the opposite force
+        const double sign = 1.0 - 2.0 * (e & 1);  // B feels the opposite force (no branch)
         fx += sign * c.fx; fy += sign * c.fy; fz += sign * c.fz;
         tx -= c.mx; ty -= c.my; tz -= c.mz;  // torque = -r (n x F_t) for both spheres
       }
-      tx *= S.r; ty *= S.r; tz *= S.r;
+      const double r = sizes.radius(S), m = sizes.mass(r);
+      tx *= r; ty *= r; tz *= r;
       double contact_force = std::sqrt(fx * fx + fy * fy + fz * fz);
       // Rigid frictionless walls, same normal law with the sphere's own mass.
-      const double kn = S.m * omega2_, cn = S.m * damping_factor_;
-      double* f[3] = {&fx, &fy, &fz};
-      const double pos[3] = {S.x, S.y, S.z}, vel[3] = {S.vx, S.vy, S.vz};
-      const double len[3] = {box.lx, box.ly, box.lz};
-      for (int ax = 0; ax < 3; ++ax) {
-        const double low = S.r - pos[ax], high = pos[ax] + S.r - len[ax];
-        if (low > 0) {
-          const double fw = std::max(0.0, kn * low - cn * vel[ax]);
-          *f[ax] += fw;
-          contact_force += fw;
-          st.wall_max = std::max(st.wall_max, low);
-        }
-        if (high > 0) {
-          const double fw = std::max(0.0, kn * high + cn * vel[ax]);
-          *f[ax] -= fw;
-          contact_force += fw;
-          st.wall_max = std::max(st.wall_max, high);
-        }
-      }
+      const double kn = m * law_.omega2, cn = m * law_.damping_factor;
+      fx += wall_force(S.x, S.vx, r, box.lx, kn, cn, contact_force, st.wall_max);
+      fy += wall_force(S.y, S.vy, r, box.ly, kn, cn, contact_force, st.wall_max);
+      fz += wall_force(S.z, S.vz, r, box.lz, kn, cn, contact_force, st.wall_max);
       st.net_force += std::sqrt(fx * fx + fy * fy + fz * fz);
       st.contact_force += contact_force;
-      const double inv_m = dt / S.m, inv_i = dt / S.inertia;
+      const double inv_m = dt / m, inv_i = dt / (0.4 * m * r * r);
       S.vx += damped(fx, S.vx, lambda) * inv_m;
       S.vy += damped(fy, S.vy, lambda) * inv_m;
       S.vz += damped(fz, S.vz, lambda) * inv_m;
@@ -398,28 +364,12 @@ Stats Engine::integrate() {
       S.x += S.vx * dt;
       S.y += S.vy * dt;
       S.z += S.vz * dt;
-      st.mass_v2 += S.m * (S.vx * S.vx + S.vy * S.vy + S.vz * S.vz);
-      st.mass += S.m;
+      st.mass_v2 += m * (S.vx * S.vx + S.vy * S.vy + S.vz * S.vz);
+      st.mass += m;
       const double ddx = S.x - S.bx, ddy = S.y - S.by, ddz = S.z - S.bz;
       st.displacement_max = std::max(st.displacement_max, ddx * ddx + ddy * ddy + ddz * ddz);
     }
     partial[blk] = st;
-  }
-  // Pair statistics, also in fixed blocks.
-  const std::size_t npb = blocks_of(P.size());
-  std::vector<Stats>& pair_partial = pair_blocks_;
-  pair_partial.resize(npb);
-#pragma omp parallel for num_threads(threads_) schedule(static)
-  for (std::size_t blk = 0; blk < npb; ++blk) {
-    Stats st;
-    const std::size_t end = std::min(P.size(), (blk + 1) * kBlock);
-    for (std::size_t p = blk * kBlock; p < end; ++p)
-      if (out[p].overlap > 0) {
-        st.overlap_sum += out[p].overlap;
-        st.overlap_max = std::max(st.overlap_max, out[p].overlap);
-        st.contacts += 1;
-      }
-    pair_partial[blk] = st;
   }
   Stats total;
   for (const Stats& st : partial) {
@@ -430,7 +380,7 @@ Stats Engine::integrate() {
     total.mass += st.mass;
     total.displacement_max = std::max(total.displacement_max, st.displacement_max);
   }
-  for (const Stats& st : pair_partial) {
+  for (const Stats& st : pair_blocks_) {
     total.overlap_sum += st.overlap_sum;
     total.overlap_max = std::max(total.overlap_max, st.overlap_max);
     total.contacts += st.contacts;
