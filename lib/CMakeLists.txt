@@ -34,6 +34,7 @@ add_library(porebed_core STATIC
   rem/rem_options.cpp
   rem/cell_grid.cpp
   rem/initial_cloud.cpp
+  rem/thread_governor.cpp
   rem/rem_engine.cpp
   ptm/ptm_options.cpp
   ptm/sphere_kd_tree.cpp

@@ -8,6 +8,7 @@
 #include "rem/cell_grid.h"
 #include "rem/contact_law.h"
 #include "rem/initial_cloud.h"
+#include "rem/thread_governor.h"
 #include "util/check.h"
 #include "util/error.h"
 #include "util/memory_limit.h"
@@ -419,6 +420,11 @@ void Engine::run() {
   bool growing = true;
   std::int64_t loaded_steps = 0, stalled_steps = 0;
   const double phi0 = porosity();
+  // threads = 0 (the default): the count adapts to the load of the machine between windows of
+  // steps; a count the caller sets is kept. Either way the bed is the same.
+  ThreadGovernor governor(threads_, o_.threads <= 0);
+  double window_seconds = 0;
+  std::int64_t window_steps = 0;
   for (std::int64_t step = 0;; ++step) {
     if (step >= o_.max_steps)
       fail("no converged packing within max_steps = " + std::to_string(o_.max_steps) + " DEM steps (porosity " +
@@ -426,8 +432,16 @@ void Engine::run() {
            stats);
     const double skin = o_.skin * mean_r_;
     if (2 * stats.displacement_max + 2 * (scale_ - scale_at_build_) * base_max_r_ > skin) rebuild_neighbors();
+    const auto step_start = std::chrono::steady_clock::now();
     compute_pair_forces();
     stats = integrate();
+    window_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - step_start).count();
+    if (++window_steps == ThreadGovernor::kWindowSteps) {  // rebuilds are left out of the timing
+      governor.record(window_seconds / static_cast<double>(window_steps));
+      threads_ = governor.threads();
+      window_seconds = 0;
+      window_steps = 0;
+    }
     ++report_.steps;
     overlap_mean = stats.contacts > 0 ? stats.overlap_sum / stats.contacts / mean_r_ : 0;
     if (!std::isfinite(stats.mass_v2) || !std::isfinite(stats.net_force))
