@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 
 // The step's inner loop calls the contact law once per listed partner; at -O2 GCC keeps a body this
@@ -104,6 +106,18 @@ PB_REM_INLINE bool contact_force(const Sphere& A, const Sphere& B, Spring& sprin
   out.mx = ny * ftz - nz * fty; out.my = nz * ftx - nx * ftz; out.mz = nx * fty - ny * ftx;
   out.overlap = delta;
   return true;
+}
+
+// Zeroes the spring of a pair that does not touch, without a branch (bit masks keep +0, never -0).
+PB_REM_INLINE void release_unless(bool touch, Spring& spring) {
+  const std::uint64_t keep = ~static_cast<std::uint64_t>(0) * static_cast<std::uint64_t>(touch);
+  double* v[3] = {&spring.x, &spring.y, &spring.z};
+  for (double* x : v) {
+    std::uint64_t bits;
+    std::memcpy(&bits, x, sizeof bits);
+    bits &= keep;
+    std::memcpy(x, &bits, sizeof bits);
+  }
 }
 
 // Non-viscous (Cundall) damping: the component loses lambda |f| against the motion.

@@ -7,6 +7,7 @@
 
 #include "rem/cell_grid.h"
 #include "rem/contact_law.h"
+#include "rem/contact_law_x2.h"
 #include "rem/initial_cloud.h"
 #include "rem/thread_governor.h"
 #include "util/check.h"
@@ -294,6 +295,9 @@ void Engine::rebuild_neighbors() {
 
 // Every listed pair once, in fixed blocks of pairs: its force into its slot, and the block's
 // overlap sums (which steer growth and friction) alongside, so no second pass reads the slots.
+// Per block, a light first pass finds the touching pairs (and clears the slots and springs of the
+// others); the contact law then runs on them two at a time (contact_law_x2.h). Sums are taken
+// in pair order, so the result is the one-pair-at-a-time loop's, bit for bit.
 void Engine::compute_pair_forces() {
   PairList& P = pairs_;
   const std::size_t np = P.size(), npb = blocks_of(np);
@@ -304,20 +308,46 @@ void Engine::compute_pair_forces() {
   const SphereScale sizes = size();
 #pragma omp parallel for num_threads(threads_) schedule(static)
   for (std::size_t blk = 0; blk < npb; ++blk) {
-    Stats st;
-    const std::size_t end = std::min(np, (blk + 1) * kBlock);
-    for (std::size_t p = blk * kBlock; p < end; ++p) {
-      ContactForce c;
-      PairForce& out = P.out[p];
-      if (!contact_force(S[P.i[p]], S[P.j[p]], P.spring[p], law, sizes, c)) {
-        out = PairForce{};
-        continue;
-      }
-      out = PairForce{c.fx, c.fy, c.fz, c.mx, c.my, c.mz};
-      st.overlap_sum += c.overlap;
-      st.overlap_max = std::max(st.overlap_max, c.overlap);
-      st.contacts += 1;
+    int touching[kBlock];
+    double overlap[kBlock];
+    int count = 0;
+    const std::size_t begin = blk * kBlock, end = std::min(np, (blk + 1) * kBlock);
+    for (std::size_t p = begin; p < end; ++p) {
+      const Sphere& A = S[P.i[p]];
+      const Sphere& B = S[P.j[p]];
+      const double dx = A.x - B.x, dy = A.y - B.y, dz = A.z - B.z;
+      const double dist2 = dx * dx + dy * dy + dz * dz;
+      const double reach = sizes.radius(A) + sizes.radius(B);
+      const bool touch = dist2 < reach * reach && dist2 != 0;
+      touching[count] = static_cast<int>(p);  // kept only if it touches: no branch to mispredict
+      count += touch;
+      P.out[p] = PairForce{};  // apart; a touching pair's slot is written below
+      release_unless(touch, P.spring[p]);
     }
+    const auto store = [&](int k, const ContactForce& c) {
+      P.out[static_cast<std::size_t>(touching[k])] = PairForce{c.fx, c.fy, c.fz, c.mx, c.my, c.mz};
+      overlap[k] = c.overlap;
+    };
+    int k = 0;
+    for (; k + 1 < count; k += 2) {
+      const std::size_t p = static_cast<std::size_t>(touching[k]), q = static_cast<std::size_t>(touching[k + 1]);
+      ContactForce c0, c1;
+      contact_pair(S[P.i[p]], S[P.j[p]], P.spring[p], S[P.i[q]], S[P.j[q]], P.spring[q], law, sizes, c0, c1);
+      store(k, c0);
+      store(k + 1, c1);
+    }
+    if (k < count) {
+      const std::size_t p = static_cast<std::size_t>(touching[k]);
+      ContactForce c{};
+      contact_force(S[P.i[p]], S[P.j[p]], P.spring[p], law, sizes, c);
+      store(k, c);
+    }
+    Stats st;
+    for (int c = 0; c < count; ++c) {
+      st.overlap_sum += overlap[c];
+      st.overlap_max = std::max(st.overlap_max, overlap[c]);
+    }
+    st.contacts = count;
     pair_blocks_[blk] = st;
   }
 }
