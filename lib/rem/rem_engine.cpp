@@ -47,6 +47,7 @@ struct PairList {
   std::vector<int> i, j;
   std::vector<Spring> spring;            // tangential spring displacement, as i sees it
   std::vector<PairForce> out;
+  std::vector<int> row_start;                 // pairs of sphere a as i: [row_start[a], row_start[a + 1])
   std::vector<int> incident_start, incident;  // CSR: for sphere a, entries 2 p (+1 if a is j)
   std::size_t size() const { return i.size(); }
 };
@@ -231,43 +232,47 @@ void Engine::rebuild_neighbors() {
     z[a] = s_[a].z;
   }
   grid_.build(x, y, z, bed_.box, 2 * r_max + skin);
-  // Candidates per sphere, in parallel; then concatenated in sphere order.
-  std::vector<std::vector<int>> partners(n_);
-#pragma omp parallel for num_threads(threads_) schedule(static)
-  for (std::size_t a = 0; a < n_; ++a) {
+  // Rows of partners b > a, in sphere order: counted, then filled, each in parallel (no
+  // allocation per sphere); a row is sorted by partner.
+  const SphereScale sizes = size();
+  const auto for_each_partner = [&](std::size_t a, auto&& f) {
     int cx, cy, cz;
     grid_.cell_of(x[a], y[a], z[a], cx, cy, cz);
-    auto& list = partners[a];
     grid_.for_each_near(cx, cy, cz, [&](int b) {
       if (b <= static_cast<int>(a)) return;
       const double dx = x[a] - x[b], dy = y[a] - y[b], dz = z[a] - z[b];
-      const double reach = size().radius(s_[a]) + size().radius(s_[b]) + skin;
-      if (dx * dx + dy * dy + dz * dz < reach * reach) list.push_back(b);
+      const double reach = sizes.radius(s_[a]) + sizes.radius(s_[b]) + skin;
+      if (dx * dx + dy * dy + dz * dz < reach * reach) f(b);
     });
-    std::sort(list.begin(), list.end());
-  }
+  };
   PairList next;
-  std::size_t total = 0;
-  for (const auto& l : partners) total += l.size();
-  next.i.reserve(total);
-  next.j.reserve(total);
-  for (std::size_t a = 0; a < n_; ++a)
-    for (int b : partners[a]) {
-      next.i.push_back(static_cast<int>(a));
-      next.j.push_back(b);
-    }
-  // Carry the tangential springs of pairs that stay (both lists are sorted by (i, j)).
+  next.row_start.assign(n_ + 1, 0);
+#pragma omp parallel for num_threads(threads_) schedule(static)
+  for (std::size_t a = 0; a < n_; ++a) {
+    int count = 0;
+    for_each_partner(a, [&](int) { ++count; });
+    next.row_start[a + 1] = count;
+  }
+  for (std::size_t a = 0; a < n_; ++a) next.row_start[a + 1] += next.row_start[a];
+  const std::size_t total = static_cast<std::size_t>(next.row_start[n_]);
+  next.i.resize(total);
+  next.j.resize(total);
   next.spring.assign(total, Spring{});
-  for (std::size_t p = 0, q = 0; p < total && q < pairs_.size();) {
-    const auto key_new = std::make_pair(next.i[p], next.j[p]);
-    const auto key_old = std::make_pair(pairs_.i[q], pairs_.j[q]);
-    if (key_new == key_old) {
-      next.spring[p] = pairs_.spring[q];
-      ++p; ++q;
-    } else if (key_new < key_old) {
-      ++p;
-    } else {
-      ++q;
+#pragma omp parallel for num_threads(threads_) schedule(static)
+  for (std::size_t a = 0; a < n_; ++a) {
+    const int begin = next.row_start[a];
+    int p = begin;
+    for_each_partner(a, [&](int b) { next.j[static_cast<std::size_t>(p++)] = b; });
+    std::sort(next.j.begin() + begin, next.j.begin() + p);
+    // Carry the tangential springs of pairs that stay: old and new rows are sorted by partner.
+    int q = pairs_.row_start.empty() ? 0 : pairs_.row_start[a];
+    const int q_end = pairs_.row_start.empty() ? 0 : pairs_.row_start[a + 1];
+    for (int k = begin; k < p; ++k) {
+      next.i[static_cast<std::size_t>(k)] = static_cast<int>(a);
+      const int b = next.j[static_cast<std::size_t>(k)];
+      while (q < q_end && pairs_.j[static_cast<std::size_t>(q)] < b) ++q;
+      if (q < q_end && pairs_.j[static_cast<std::size_t>(q)] == b)
+        next.spring[static_cast<std::size_t>(k)] = pairs_.spring[static_cast<std::size_t>(q)];
     }
   }
   next.out.assign(total, PairForce{});
