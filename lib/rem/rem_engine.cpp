@@ -7,7 +7,7 @@
 
 #include "rem/cell_grid.h"
 #include "rem/contact_law.h"
-#include "rem/contact_law_x2.h"
+#include "rem/contact_law_lanes.h"
 #include "rem/initial_cloud.h"
 #include "rem/thread_governor.h"
 #include "util/check.h"
@@ -77,6 +77,77 @@ inline double wall_force(double pos, double vel, double r, double length, double
     wall_max = std::max(wall_max, high);
   }
   return f;
+}
+
+// The touching pairs of one block of the pair list, evaluated by the contact law: `touching`
+// holds their indices in pair order; forces go to their slots, overlaps to overlap[k].
+struct TouchingPairs {
+  PairList& pairs;
+  const Sphere* spheres;
+  const int* touching;
+  int count;
+  double* overlap;
+  const ContactLaw& law;
+  const SphereScale& sizes;
+
+  // Pointers to the W contacts from the k-th on, for the lane functions.
+  template <int W>
+  PB_REM_INLINE void lanes(int k, const Sphere* (&a)[W], const Sphere* (&b)[W], Spring* (&s)[W]) const {
+    for (int l = 0; l < W; ++l) {
+      const std::size_t p = static_cast<std::size_t>(touching[k + l]);
+      a[l] = &spheres[pairs.i[p]];
+      b[l] = &spheres[pairs.j[p]];
+      s[l] = &pairs.spring[p];
+    }
+  }
+  PB_REM_INLINE void store(int k, const ContactForce& c) const {
+    pairs.out[static_cast<std::size_t>(touching[k])] = PairForce{c.fx, c.fy, c.fz, c.mx, c.my, c.mz};
+    overlap[k] = c.overlap;
+  }
+  // From the k-th on: two at a time in SSE2 lanes, then one.
+  PB_REM_INLINE void evaluate_from(int k) const {
+#if PB_REM_HAVE_LANES
+    for (; k + 1 < count; k += 2) {
+      const Sphere *a[2], *b[2];
+      Spring* s[2];
+      lanes<2>(k, a, b, s);
+      ContactForce c[2];
+      contact_lanes2(a, b, s, law, sizes, c);
+      store(k, c[0]);
+      store(k + 1, c[1]);
+    }
+#endif
+    for (; k < count; ++k) {
+      const std::size_t p = static_cast<std::size_t>(touching[k]);
+      ContactForce c{};
+      contact_force(spheres[pairs.i[p]], spheres[pairs.j[p]], pairs.spring[p], law, sizes, c);
+      store(k, c);
+    }
+  }
+};
+
+#if PB_REM_HAVE_LANES
+// Four at a time in AVX lanes, for processors that have AVX (checked once per run).
+__attribute__((target("avx"))) void evaluate_touching_avx(const TouchingPairs& t) {
+  int k = 0;
+  for (; k + 3 < t.count; k += 4) {
+    const Sphere *a[4], *b[4];
+    Spring* s[4];
+    t.lanes<4>(k, a, b, s);
+    ContactForce c[4];
+    contact_lanes4(a, b, s, t.law, t.sizes, c);
+    for (int l = 0; l < 4; ++l) t.store(k + l, c[l]);
+  }
+  t.evaluate_from(k);
+}
+#endif
+
+bool processor_has_avx() {
+#if PB_REM_HAVE_LANES && (defined(__x86_64__) || defined(__i386__))
+  return __builtin_cpu_supports("avx");
+#else
+  return false;
+#endif
 }
 
 class Engine {
@@ -301,7 +372,7 @@ void Engine::rebuild_neighbors() {
 // Every listed pair once, in fixed blocks of pairs: its force into its slot, and the block's
 // overlap sums (which steer growth and friction) alongside, so no second pass reads the slots.
 // Per block, a light first pass finds the touching pairs (and clears the slots and springs of the
-// others); the contact law then runs on them two at a time (contact_law_x2.h). Sums are taken
+// others); the contact law then runs on them four or two at a time (contact_law_lanes.h). Sums are taken
 // in pair order, so the result is the one-pair-at-a-time loop's, bit for bit.
 void Engine::compute_pair_forces() {
   PairList& P = pairs_;
@@ -311,6 +382,7 @@ void Engine::compute_pair_forces() {
   const ContactLaw law = law_;
   const Sphere* S = s_.data();
   const SphereScale sizes = size();
+  static const bool avx = processor_has_avx();
 #pragma omp parallel for num_threads(threads_) schedule(static)
   for (std::size_t blk = 0; blk < npb; ++blk) {
     int touching[kBlock];
@@ -329,24 +401,16 @@ void Engine::compute_pair_forces() {
       P.out[p] = PairForce{};  // apart; a touching pair's slot is written below
       release_unless(touch, P.spring[p]);
     }
-    const auto store = [&](int k, const ContactForce& c) {
-      P.out[static_cast<std::size_t>(touching[k])] = PairForce{c.fx, c.fy, c.fz, c.mx, c.my, c.mz};
-      overlap[k] = c.overlap;
-    };
-    int k = 0;
-    for (; k + 1 < count; k += 2) {
-      const std::size_t p = static_cast<std::size_t>(touching[k]), q = static_cast<std::size_t>(touching[k + 1]);
-      ContactForce c0, c1;
-      contact_pair(S[P.i[p]], S[P.j[p]], P.spring[p], S[P.i[q]], S[P.j[q]], P.spring[q], law, sizes, c0, c1);
-      store(k, c0);
-      store(k + 1, c1);
+    const TouchingPairs block{P, S, touching, count, overlap, law, sizes};
+#if PB_REM_HAVE_LANES
+    if (avx) {
+      evaluate_touching_avx(block);
+    } else {
+      block.evaluate_from(0);
     }
-    if (k < count) {
-      const std::size_t p = static_cast<std::size_t>(touching[k]);
-      ContactForce c{};
-      contact_force(S[P.i[p]], S[P.j[p]], P.spring[p], law, sizes, c);
-      store(k, c);
-    }
+#else
+    block.evaluate_from(0);
+#endif
     Stats st;
     for (int c = 0; c < count; ++c) {
       st.overlap_sum += overlap[c];

@@ -1,13 +1,14 @@
-// The REM engine evaluates touching pairs two at a time (lib/rem/contact_law_x2.h); each lane must
-// give what the one-pair contact law gives, bit for bit, or beds would depend on how pairs fall
-// into lanes. Random touching pairs, sticking and sliding, with spinning spheres.
+// The REM engine evaluates touching pairs four or two at a time (lib/rem/contact_law_lanes.h); each
+// lane must give what the one-pair contact law gives, bit for bit, or beds would depend on how
+// pairs fall into lanes and on the processor. Random touching pairs, sticking and sliding, with
+// spinning spheres.
 #include <gtest/gtest.h>
 
 #include <cstring>
 #include <random>
 
 #include "rem/contact_law.h"
-#include "rem/contact_law_x2.h"
+#include "rem/contact_law_lanes.h"
 
 namespace {
 
@@ -30,7 +31,15 @@ Sphere random_sphere(std::mt19937_64& rng, double base) {
   return s;
 }
 
-TEST(RemContactLaw, TwoLanesGiveTheOnePairLawBitForBit) {
+#if PB_REM_HAVE_LANES
+__attribute__((target("avx"))) void lanes4(const Sphere* const* a, const Sphere* const* b, Spring* const* s,
+                                            const ContactLaw& law, const SphereScale& size, ContactForce* out) {
+  contact_lanes4(a, b, s, law, size, out);
+}
+
+// W random touching contacts per trial, through `lanes` and through the scalar law.
+template <int W, class Lanes>
+void check_lanes(Lanes&& lanes) {
   std::mt19937_64 rng(42);
   std::uniform_real_distribution<double> u(-1, 1), unit(0, 1);
   const SphereScale size{1.3, 4.0 / 3.0 * 3.14159265358979323846 * 2500};
@@ -38,9 +47,9 @@ TEST(RemContactLaw, TwoLanesGiveTheOnePairLawBitForBit) {
   for (int trial = 0; trial < 2000; ++trial) {
     const ContactLaw law{1e7 * (1 + unit(rng)), 1e3 * unit(rng), 8e-5, trial % 3 == 0 ? 0.0 : 0.5 * unit(rng),
                          trial % 7 == 0 ? 0.0 : 2.0 / 7.0};
-    Sphere a[2], b[2];
-    Spring spring[2];
-    for (int l = 0; l < 2; ++l) {
+    Sphere a[W], b[W];
+    Spring spring[W], one[W], many[W];
+    for (int l = 0; l < W; ++l) {
       a[l] = random_sphere(rng, 1e-3 * (1 + unit(rng)));
       b[l] = random_sphere(rng, 1e-3 * (1 + unit(rng)));
       // b touches a: centre distance below the radius sum, in a random direction.
@@ -48,24 +57,40 @@ TEST(RemContactLaw, TwoLanesGiveTheOnePairLawBitForBit) {
       const double norm = std::sqrt(nx * nx + ny * ny + nz * nz);
       const double d = (size.radius(a[l]) + size.radius(b[l])) * (1 - 0.01 * unit(rng));
       b[l].x = a[l].x + d * nx / norm; b[l].y = a[l].y + d * ny / norm; b[l].z = a[l].z + d * nz / norm;
-      const double s = (trial % 2 ? 1e-4 : 1e-7) * unit(rng);  // large springs slide
-      spring[l] = Spring{s * u(rng), s * u(rng), s * u(rng)};
+      const double s = ((trial + l) % 2 ? 1e-4 : 1e-7) * unit(rng);  // large springs slide
+      spring[l] = one[l] = many[l] = Spring{s * u(rng), s * u(rng), s * u(rng)};
     }
-    Spring one[2] = {spring[0], spring[1]}, two[2] = {spring[0], spring[1]};
-    ContactForce f_one[2]{}, f_two[2]{};
-    for (int l = 0; l < 2; ++l) contact_force(a[l], b[l], one[l], law, size, f_one[l]);
-    contact_pair(a[0], b[0], two[0], a[1], b[1], two[1], law, size, f_two[0], f_two[1]);
-    for (int l = 0; l < 2; ++l) {
-      expect_same(f_one[l], f_two[l], one[l], two[l]);
-      const double ft = std::sqrt((f_one[l].mx * f_one[l].mx + f_one[l].my * f_one[l].my + f_one[l].mz * f_one[l].mz));
+    ContactForce f_one[W]{}, f_many[W]{};
+    const Sphere *pa[W], *pb[W];
+    Spring* ps[W];
+    for (int l = 0; l < W; ++l) {
+      contact_force(a[l], b[l], one[l], law, size, f_one[l]);
+      pa[l] = &a[l];
+      pb[l] = &b[l];
+      ps[l] = &many[l];
+    }
+    lanes(pa, pb, ps, law, size, f_many);
+    for (int l = 0; l < W; ++l) {
+      expect_same(f_one[l], f_many[l], one[l], many[l]);
       // A capped (sliding) contact comes back with a shorter spring than it went in with.
-      (ft > 0 && law.mu > 0 && std::abs(one[l].x) < std::abs(spring[l].x) ? sliding : sticking)++;
+      const bool capped = law.mu > 0 && law.kt_ratio > 0 && std::abs(one[l].x) < std::abs(spring[l].x);
+      (capped ? sliding : sticking)++;
     }
-    if (HasFailure()) break;
+    if (::testing::Test::HasFailure()) break;
   }
   EXPECT_GT(sliding, 100);  // both branches of the Coulomb cap were exercised
   EXPECT_GT(sticking, 100);
 }
+
+TEST(RemContactLaw, TwoLanesGiveTheOnePairLawBitForBit) {
+  check_lanes<2>([](auto... args) { contact_lanes2(args...); });
+}
+
+TEST(RemContactLaw, FourLanesGiveTheOnePairLawBitForBit) {
+  if (!__builtin_cpu_supports("avx")) GTEST_SKIP() << "the processor has no AVX";
+  check_lanes<4>(lanes4);
+}
+#endif
 
 TEST(RemContactLaw, ApartPairsReleaseTheirSpringToPositiveZero) {
   Spring s{-1e-5, 2e-5, -0.0};
