@@ -48,7 +48,7 @@ struct PairList {
   std::vector<Spring> spring;            // tangential spring displacement, as i sees it
   std::vector<PairForce> out;
   std::vector<int> row_start;                 // pairs of sphere a as i: [row_start[a], row_start[a + 1])
-  std::vector<int> incident_start, incident;  // CSR: for sphere a, entries 2 p (+1 if a is j)
+  std::vector<int> below_start, below;  // CSR: for sphere a, the pairs p with j = a, by ascending i
   std::size_t size() const { return i.size(); }
 };
 
@@ -347,18 +347,12 @@ void Engine::rebuild_neighbors() {
     }
   }
   next.out.assign(total, PairForce{});
-  next.incident_start.assign(n_ + 1, 0);
-  for (std::size_t p = 0; p < total; ++p) {
-    ++next.incident_start[static_cast<std::size_t>(next.i[p]) + 1];
-    ++next.incident_start[static_cast<std::size_t>(next.j[p]) + 1];
-  }
-  for (std::size_t a = 1; a <= n_; ++a) next.incident_start[a] += next.incident_start[a - 1];
-  next.incident.resize(2 * total);
-  std::vector<int> fill(next.incident_start.begin(), next.incident_start.end() - 1);
-  for (std::size_t p = 0; p < total; ++p) {
-    next.incident[static_cast<std::size_t>(fill[next.i[p]]++)] = static_cast<int>(2 * p);
-    next.incident[static_cast<std::size_t>(fill[next.j[p]]++)] = static_cast<int>(2 * p + 1);
-  }
+  next.below_start.assign(n_ + 1, 0);
+  for (std::size_t p = 0; p < total; ++p) ++next.below_start[static_cast<std::size_t>(next.j[p]) + 1];
+  for (std::size_t a = 1; a <= n_; ++a) next.below_start[a] += next.below_start[a - 1];
+  next.below.resize(total);
+  std::vector<int> fill(next.below_start.begin(), next.below_start.end() - 1);
+  for (std::size_t p = 0; p < total; ++p) next.below[static_cast<std::size_t>(fill[next.j[p]]++)] = static_cast<int>(p);
   pairs_ = std::move(next);
   for (Sphere& s : s_) {
     s.bx = s.x;
@@ -437,12 +431,17 @@ Stats Engine::integrate() {
     for (std::size_t a = blk * kBlock; a < end; ++a) {
       Sphere& S = s_[a];
       double fx = 0, fy = 0, fz = 0, tx = 0, ty = 0, tz = 0;
-      for (int k = P.incident_start[a]; k < P.incident_start[a + 1]; ++k) {
-        const int e = P.incident[static_cast<std::size_t>(k)];
-        const PairForce& c = out[e >> 1];
-        const double sign = 1.0 - 2.0 * (e & 1);  // B feels the opposite force (no branch)
-        fx += sign * c.fx; fy += sign * c.fy; fz += sign * c.fz;
-        tx -= c.mx; ty -= c.my; tz -= c.mz;  // torque = -r (n x F_t) for both spheres
+      // In ascending partner order: the pairs where a is j (partners below a, a feels the
+      // opposite force), then a's own row. Torque = -r (n x F_t) for both spheres.
+      for (int k = P.below_start[a]; k < P.below_start[a + 1]; ++k) {
+        const PairForce& c = out[P.below[static_cast<std::size_t>(k)]];
+        fx -= c.fx; fy -= c.fy; fz -= c.fz;
+        tx -= c.mx; ty -= c.my; tz -= c.mz;
+      }
+      for (int p = P.row_start[a]; p < P.row_start[a + 1]; ++p) {
+        const PairForce& c = out[p];
+        fx += c.fx; fy += c.fy; fz += c.fz;
+        tx -= c.mx; ty -= c.my; tz -= c.mz;
       }
       const double r = sizes.radius(S), m = sizes.mass(r);
       tx *= r; ty *= r; tz *= r;
