@@ -534,7 +534,10 @@ void Engine::run() {
     compute_pair_forces();
     stats = integrate();
     window_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - step_start).count();
-    if (++window_steps == ThreadGovernor::kWindowSteps) {  // rebuilds are left out of the timing
+    // Rebuilds are left out of the timing. A probe that is already slower than a whole window on
+    // the current count ends early: on a loaded machine a probe with more threads than the free
+    // cores can take ten times as long per step.
+    if (++window_steps == ThreadGovernor::kWindowSteps || window_seconds > governor.window_budget()) {
       governor.record(window_seconds / static_cast<double>(window_steps));
       threads_ = governor.threads();
       window_seconds = 0;

@@ -7,6 +7,10 @@ namespace pb::rem {
 ThreadGovernor::ThreadGovernor(int max_threads, bool adaptive)
     : max_threads_(std::max(1, max_threads)), current_(max_threads_), adaptive_(adaptive && max_threads_ > 1) {}
 
+double ThreadGovernor::window_budget() const {
+  return probing_ ? current_time_ * static_cast<double>(kWindowSteps) : std::numeric_limits<double>::infinity();
+}
+
 void ThreadGovernor::record(double seconds_per_step) {
   if (!adaptive_) return;
   if (probing_) {

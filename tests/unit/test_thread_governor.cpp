@@ -3,6 +3,7 @@
 // when the load is gone, and never move a count the caller fixed.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <functional>
 
 #include "rem/thread_governor.h"
@@ -52,6 +53,16 @@ TEST(ThreadGovernor, ClimbsAndDescendsALadderOfCounts) {
   EXPECT_EQ(g.threads(), 1);
   run(g, 400, [](int t) { return 4.0 / t; });
   EXPECT_EQ(g.threads(), 4);
+}
+
+TEST(ThreadGovernor, OnlyAProbeHasATimeBudget) {
+  ThreadGovernor g(2, true);
+  EXPECT_TRUE(std::isinf(g.window_budget()));
+  while (g.threads() == 2) g.record(1e-3);  // the first probe comes after a few windows
+  EXPECT_DOUBLE_EQ(g.window_budget(), 1e-3 * ThreadGovernor::kWindowSteps);  // one window at 2
+  g.record(5e-3);  // lost
+  EXPECT_EQ(g.threads(), 2);
+  EXPECT_TRUE(std::isinf(g.window_budget()));
 }
 
 TEST(ThreadGovernor, AFixedCountIsNeverChanged) {
