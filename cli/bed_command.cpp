@@ -103,7 +103,7 @@ void add_bed_command(CLI::App& app) {
   gen->add_option("--porosity", g->porosity, "target porosity")->capture_default_str();
   gen->add_option("--k", g->k, "radius expansion factor (paper: 1e-4 test A, 1e-3 test B)")->capture_default_str();
   gen->add_option("--seed", g->seed, "seed of the initial cloud")->capture_default_str();
-  gen->add_option("--threads", g->threads, "threads (0 = OpenMP default)")->capture_default_str();
+  gen->add_option("--threads", g->threads, "threads (0 = adapts to the load of the machine, up to the OpenMP default)")->capture_default_str();
   gen->add_option("--set", g->sets, "further REM option key=value (see pb_rem_options_set)");
   gen->add_option("--out", g->out, "write the bed as CSV (x,y,z,r in metres)");
   gen->add_option("--vtk", g->vtk, "write the bed as VTK for ParaView");

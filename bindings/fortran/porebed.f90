@@ -3670,7 +3670,8 @@ contains
 
   !> Set one option by key (`pb_rem_option_key()` lists them), e.g. "seed",
   !> "expansion_factor" (k: radii x (1 + k) per growth step, in (0, 0.1)), "max_steps",
-  !> "threads" (0 = OpenMP default); see porebed.h for every key, its unit and its default.
+  !> "threads" (0 = adapts to the machine's load, up to OpenMP's count); see porebed.h for every
+  !> key, its unit and its default.
   !> Whole-number options (seed, steps, threads, ...) take a whole real value.
   !> @param options  the options
   !> @param key      the option's key; trailing blanks are ignored

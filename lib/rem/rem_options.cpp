@@ -31,7 +31,7 @@ const OptionTable<RemOptions>& table() {
           {"relax", option_field(&O::relax, 0, 1, "0 or 1")},
           {"max_steps", option_field(&O::max_steps, 1, 1e12, "1..1e12")},
           {"stall_steps", option_field(&O::stall_steps, 100, 1e12, "100..1e12")},
-          {"threads", option_field(&O::threads, 0, 1024, "0..1024 (0 = OpenMP default)")},
+          {"threads", option_field(&O::threads, 0, 1024, "0..1024 (0 = adaptive, up to the OpenMP default)")},
           {"skin", option_field(&O::skin, 0.01, 2, "in [0.01, 2] mean radii")},
           {"max_particles", option_field(&O::max_particles, 1, 1e10, "1..1e10")},
       });

@@ -35,7 +35,8 @@ struct RemOptions {
   std::int64_t max_steps = 2000000; // "max_steps": DEM step budget of the whole run
   std::int64_t stall_steps = 20000; // "stall_steps": growth halted this long at the lowest friction
                                     // means the target is out of reach
-  int threads = 0;                  // "threads": 0 = OpenMP default (OMP_NUM_THREADS)
+  int threads = 0;                  // "threads": 0 = adaptive up to the OpenMP default
+                                    // (thread_governor.h), N > 0 = exactly N
   double skin = 0.3;                // "skin": Verlet skin / mean radius
   std::int64_t max_particles = 20000000;  // "max_particles": refused above (memory guard)
 };

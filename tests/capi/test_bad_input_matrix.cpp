@@ -1618,7 +1618,7 @@ std::vector<Case> build_table(World& w) {
       {"relax", 0, 1, false, false, true, "0 or 1"},
       {"max_steps", 1, 1e12, false, false, true, "1..1e12"},
       {"stall_steps", 100, 1e12, false, false, true, "100..1e12"},
-      {"threads", 0, 1024, false, false, true, "0..1024 (0 = OpenMP default)"},
+      {"threads", 0, 1024, false, false, true, "0..1024 (0 = adaptive, up to the OpenMP default)"},
       {"skin", 0.01, 2, false, false, false, "in [0.01, 2] mean radii"},
       {"max_particles", 1, 1e10, false, false, true, "1..1e10"},
   };

@@ -463,8 +463,8 @@ class Bed(OwnedHandle):
             options: None for the defaults, or a dict option key -> value (a real number),
                 applied by pb_rem_options_set; keys from rem_option_keys(), defaults from
                 rem_option_defaults(). E.g. "expansion_factor" (k, in (0, 0.1); 1e-3), "seed"
-                (0..2^53; 1), "threads" (0 = OpenMP default), "max_steps" (2e6),
-                "friction_angle" (rad; 0.5), "damping" (0.2), "overlap_target" (2e-3), ...
+                (0..2^53; 1), "threads" (0 = adapts to the load, up to OpenMP's count),
+                "max_steps" (2e6), "friction_angle" (rad; 0.5), "damping" (0.2), "overlap_target" (2e-3), ...
             progress: None, or a callable progress(fraction: float in [0, 1], stage: str, e.g.
                 "growth", "relaxation", "done") called every few hundred DEM steps on this
                 thread, with the GIL held (the run itself releases it); a true return value

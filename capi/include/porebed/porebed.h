@@ -314,7 +314,7 @@ typedef enum pb_rem_report_value {
   PB_REM_FRICTION_ANGLE = 12, /**< [rad] friction angle at the end */
   PB_REM_SECONDS = 13, /**< [s] wall time */
   PB_REM_TIMESTEP = 14, /**< [s] DEM time step */
-  PB_REM_THREADS = 15, /**< [1] threads used */
+  PB_REM_THREADS = 15, /**< [1] threads used (the most, when "threads" = 0 adapts to the load) */
   PB_REM_CONVERGED = 16, /**< [1] 1 if the packing converged */
 } pb_rem_report_value;
 /** Number of values pb_rem_run() writes. */
@@ -1053,8 +1053,9 @@ PB_API void pb_rem_options_destroy(pb_rem_options* options);
  * (0.2), "density" (kg/m^3; 2500), "timestep_safety" (0.5), "overlap_target" (mean overlap /
  * mean radius that halts growth; 2e-3), "overlap_tolerance" (2.5e-3), "max_overlap_tolerance"
  * (1e-2), "speed_tolerance" (1e-3), "relax" (1), "max_steps" (2e6), "stall_steps" (2e4),
- * "threads" (0 = OpenMP's count, but at most one per 4000 spheres), "skin" (mean radii; 0.3),
- * "max_particles" (2e7).
+ * "threads" (0 = adaptive: at most OpenMP's count and one per 4000 spheres, fewer while other
+ * work on the machine makes fewer faster; N > 0 = exactly N), "skin" (mean radii; 0.3),
+ * "max_particles" (2e7). The bed does not depend on the thread count (docs/rem.md#determinism).
  * An unknown key or a value out of range gives a status naming the key and its range.
  */
 PB_API pb_status pb_rem_options_set(pb_rem_options* options, const char* key, double value);
