@@ -314,7 +314,7 @@ typedef enum pb_rem_report_value {
   PB_REM_FRICTION_ANGLE = 12, /**< [rad] friction angle at the end */
   PB_REM_SECONDS = 13, /**< [s] wall time */
   PB_REM_TIMESTEP = 14, /**< [s] DEM time step */
-  PB_REM_THREADS = 15, /**< [1] threads used (the most, when "threads" = 0 adapts to the load) */
+  PB_REM_THREADS = 15, /**< [1] threads used */
   PB_REM_CONVERGED = 16, /**< [1] 1 if the packing converged */
 } pb_rem_report_value;
 /** Number of values pb_rem_run() writes. */
