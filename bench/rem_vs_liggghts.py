@@ -425,8 +425,8 @@ def main():
           f"seeds {args.seeds}; LIGGGHTS on {how} ({liggghts})")
     header = (f"{'code':9} {'sigma':>5} {'seed':>4} {'seconds':>9} {'steps':>9} {'growing':>9} {'porosity':>9} "
               f"{'coord':>6} {'friction':>8} {'us/p-step':>9}  status")
-    print("(growing: steps of the growth phase; coord: contacts per sphere; friction: final angle in rad; "
-          "us/p-step: wall microseconds per sphere and step)")
+    print("(growing: steps of the growth phase, for LIGGGHTS to the end of its 50-step chunk; coord: final "
+          "contacts per sphere; friction: final angle in rad; us/p-step: wall microseconds per sphere and step)")
     print(header)
     print("-" * len(header), flush=True)
     results = {}
