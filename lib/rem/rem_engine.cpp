@@ -185,7 +185,7 @@ class Engine {
   std::vector<std::size_t> id_;  // internal index -> caller's index
   double base_volume_ = 0, base_mean_r_ = 0, base_max_r_ = 0;
   double scale_ = 1, scale_at_build_ = 0, mean_r_ = 0;
-  double omega2_ = 0, damping_factor_ = 0, dt_ = 0, mu_ = 0, friction_angle_ = 0;
+  double friction_angle_ = 0;
   ContactLaw law_{};
   PairList pairs_;
   CellGrid grid_;
@@ -268,14 +268,14 @@ void Engine::setup() {
   // Linear visco-elastic law by contact time t_c and restitution e (YADE's ViscElMat):
   // k_n = m_eff (pi^2 + ln^2 e)/t_c^2, c_n = -2 m_eff ln(e)/t_c.
   const double log_e = std::log(o_.restitution);
-  omega2_ = (kPi * kPi + log_e * log_e) / (o_.contact_time * o_.contact_time);
-  damping_factor_ = -2.0 * log_e / o_.contact_time;
+  const double omega2 = (kPi * kPi + log_e * log_e) / (o_.contact_time * o_.contact_time);
+  const double damping_factor = -2.0 * log_e / o_.contact_time;
   // Critical step 2/sqrt(sum k / m) with at most 13 contacts (12 spheres and a wall) of stiffness
   // <= m omega^2 each; the safety factor keeps the leapfrog scheme well inside stability.
-  dt_ = o_.timestep_safety * 2.0 / std::sqrt(13.0 * omega2_);
+  const double dt = o_.timestep_safety * 2.0 / std::sqrt(13.0 * omega2);
   friction_angle_ = o_.friction_angle;
-  mu_ = std::tan(friction_angle_);
-  law_ = ContactLaw{omega2_, damping_factor_, dt_, mu_, o_.tangential_ratio};
+  // The law holds the contact constants and the current friction coefficient (the one copy).
+  law_ = ContactLaw{omega2, damping_factor, dt, std::tan(friction_angle_), o_.tangential_ratio};
 
   const double initial_scale = std::cbrt((1.0 - o_.initial_porosity) * bed_.box.volume() / base_volume_);
   // r^3 or lx ly lz beyond a double (a valid bed of radius 1e308) would place spheres of radius
@@ -290,7 +290,7 @@ void Engine::setup() {
   set_scale(initial_scale);
   report_ = RemReport{};
   report_.threads = threads_;
-  report_.timestep = dt_;
+  report_.timestep = law_.dt;
 }
 
 void Engine::rebuild_neighbors() {
@@ -372,7 +372,6 @@ void Engine::compute_pair_forces() {
   PairList& P = pairs_;
   const std::size_t np = P.size(), npb = blocks_of(np);
   pair_blocks_.resize(npb);
-  law_.mu = mu_;
   const ContactLaw law = law_;
   const Sphere* S = s_.data();
   const SphereScale sizes = size();
@@ -420,7 +419,7 @@ Stats Engine::integrate() {
   const std::size_t nb = blocks_of(n_);
   std::vector<Stats>& partial = sphere_blocks_;
   partial.resize(nb);
-  const double dt = dt_, lambda = o_.damping;
+  const double dt = law_.dt, lambda = o_.damping;
   const Container box = bed_.box;
   const PairForce* out = P.out.data();
   const SphereScale sizes = size();
@@ -560,7 +559,7 @@ void Engine::run() {
     loaded_steps = loaded ? loaded_steps + 1 : 0;
     if (loaded_steps >= o_.friction_interval && friction_angle_ > o_.friction_angle_min) {
       friction_angle_ = std::max(o_.friction_angle_min, friction_angle_ * o_.friction_decay);
-      mu_ = std::tan(friction_angle_);
+      law_.mu = std::tan(friction_angle_);
       loaded_steps = 0;
     }
 
