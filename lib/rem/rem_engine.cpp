@@ -181,7 +181,6 @@ class Engine {
   std::size_t n_ = 0;
   int threads_ = 1;
   std::vector<Sphere> s_;        // internal order: sorted by cell for memory locality
-  std::vector<double> base_;     // requested radii in internal order
   std::vector<std::size_t> id_;  // internal index -> caller's index
   double base_volume_ = 0, base_mean_r_ = 0, base_max_r_ = 0;
   double scale_ = 1, scale_at_build_ = 0, mean_r_ = 0;
@@ -225,13 +224,11 @@ void Engine::order_spatially() {
   for (std::size_t k = 0; k < n_; ++k) id_[k] = k;
   std::stable_sort(id_.begin(), id_.end(), [&](std::size_t a, std::size_t b) { return key[a] < key[b]; });
   s_.assign(n_, Sphere{});
-  base_.resize(n_);
   for (std::size_t a = 0; a < n_; ++a) {
     const std::size_t k = id_[a];
     s_[a].x = bed_.x[k];
     s_[a].y = bed_.y[k];
     s_[a].z = bed_.z[k];
-    base_[a] = requested_[k];
     s_[a].base = requested_[k];
   }
 }
